@@ -1,0 +1,209 @@
+//! Bodies and initial posture of the head–neck chain (spec §2–3, paper Table 3).
+//!
+//! Internal convention, used by the whole physics layer: planar vectors are (x, z) in mm-free SI
+//! metres, angles are positive in flexion (the upper body pitches forward, z turns towards x).
+//! The FMI interface converts to extension-positive once, in `simulation.rs`.
+
+use nalgebra::Vector2;
+
+/// Number of moving bodies (C7 … C1, head) and of joints (T1/C7 … C1/C0).
+pub const N_BODIES: usize = 8;
+
+/// Names of the moving bodies, bottom to top; body k sits above joint k.
+pub const BODY_NAMES: [&str; N_BODIES] = ["C7", "C6", "C5", "C4", "C3", "C2", "C1", "C0 head"];
+
+/// Radius of the arc the joints lie on (paper §3), m.
+pub const ARC_RADIUS: f64 = 0.190;
+/// Height of each of the seven neck segments, m.
+pub const SEGMENT_HEIGHT: f64 = 0.0174;
+
+/// Table 3 of the paper, bottom to top (C7 … C0): mass kg, I_yy kg·m², CG in own frame (g_x, g_z) m,
+/// relative orientation to the body below in degrees (flexion +).
+struct Table3Row {
+    mass: f64,
+    inertia: f64,
+    cg: (f64, f64),
+    relative_angle_deg: f64,
+}
+
+const TABLE3: [Table3Row; N_BODIES] = [
+    Table3Row { mass: 0.22, inertia: 2.2e-4, cg: (-0.0082, 0.0), relative_angle_deg: 20.8 },
+    Table3Row { mass: 0.24, inertia: 2.4e-4, cg: (-0.0083, 0.0), relative_angle_deg: -5.6 },
+    Table3Row { mass: 0.23, inertia: 2.3e-4, cg: (-0.0081, 0.0), relative_angle_deg: -5.2 },
+    Table3Row { mass: 0.23, inertia: 2.3e-4, cg: (-0.0079, 0.0), relative_angle_deg: -4.7 },
+    Table3Row { mass: 0.24, inertia: 2.4e-4, cg: (-0.0078, 0.0), relative_angle_deg: -5.3 },
+    Table3Row { mass: 0.25, inertia: 2.5e-4, cg: (-0.0077, 0.0), relative_angle_deg: -3.8 },
+    Table3Row { mass: 0.22, inertia: 2.2e-4, cg: (-0.0077, 0.0), relative_angle_deg: -1.2 },
+    Table3Row { mass: 4.6, inertia: 0.0240, cg: (0.027, 0.043), relative_angle_deg: 5.0 },
+];
+
+/// C7's body-frame origin in the T1 frame (Table 3's s), m.
+const C7_ORIGIN: (f64, f64) = (0.0064, 0.0168);
+
+/// Rotation of a body-frame vector into the frame below, by angle `theta` (flexion +):
+/// the body's z axis becomes (sin θ, cos θ), its x axis (cos θ, −sin θ).
+#[inline(always)]
+pub fn rotate(sin: f64, cos: f64, v: Vector2<f64>) -> Vector2<f64> {
+    Vector2::new(cos * v.x + sin * v.y, -sin * v.x + cos * v.y)
+}
+
+/// d/dθ of a rotated vector w: the vector turned a quarter in the flexion sense, (w_z, −w_x).
+#[inline(always)]
+pub fn perp(w: Vector2<f64>) -> Vector2<f64> {
+    Vector2::new(w.y, -w.x)
+}
+
+/// Planar moment (about +y, flexion +) of force `f` applied at lever `r`: r_z f_x − r_x f_z.
+#[inline(always)]
+pub fn moment(r: Vector2<f64>, f: Vector2<f64>) -> f64 {
+    r.y * f.x - r.x * f.y
+}
+
+/// The chain as the dynamics needs it: per body, mass, inertia, the joint-to-CG and
+/// joint-to-next-joint vectors in the body's own frame, and its initial orientation relative to T1.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Geometry {
+    pub mass: [f64; N_BODIES],
+    pub inertia: [f64; N_BODIES],
+    /// From the body's lower joint to its CG, body frame, m.
+    pub joint_to_cg: [Vector2<f64>; N_BODIES],
+    /// From the body's lower joint to its upper joint, body frame, m (zero for the head).
+    pub joint_to_joint: [Vector2<f64>; N_BODIES],
+    /// Orientation relative to T1 in the initial posture, rad, flexion +.
+    pub initial_angle: [f64; N_BODIES],
+    /// Joint T1/C7 in the T1 frame, m.
+    pub first_joint: Vector2<f64>,
+    /// Initial posture in the T1 frame, m: joints J0 … J7 and body CGs.
+    pub initial_joints: [Vector2<f64>; N_BODIES],
+    pub initial_cgs: [Vector2<f64>; N_BODIES],
+}
+
+impl Geometry {
+    /// The spec's reconstruction of the paper's posture (spec §3).
+    pub fn himmetoglu2007() -> Self {
+        let mut initial_angle = [0.0; N_BODIES];
+        let mut cumulative = 0.0;
+        for (k, row) in TABLE3.iter().enumerate() {
+            cumulative += row.relative_angle_deg.to_radians();
+            initial_angle[k] = cumulative;
+        }
+
+        // Joints on 7 chords of the arc, starting half a segment below C7's origin.
+        let c7_angle = initial_angle[0];
+        let c7_origin = Vector2::new(C7_ORIGIN.0, C7_ORIGIN.1);
+        let first_joint =
+            c7_origin - 0.5 * SEGMENT_HEIGHT * Vector2::new(c7_angle.sin(), c7_angle.cos());
+        let chord_turn = 2.0 * (SEGMENT_HEIGHT / (2.0 * ARC_RADIUS)).asin();
+        let mut initial_joints = [Vector2::zeros(); N_BODIES];
+        initial_joints[0] = first_joint;
+        for k in 0..N_BODIES - 1 {
+            let phi = c7_angle - k as f64 * chord_turn;
+            initial_joints[k + 1] =
+                initial_joints[k] + SEGMENT_HEIGHT * Vector2::new(phi.sin(), phi.cos());
+        }
+
+        let mut initial_cgs = [Vector2::zeros(); N_BODIES];
+        let mut joint_to_cg = [Vector2::zeros(); N_BODIES];
+        let mut joint_to_joint = [Vector2::zeros(); N_BODIES];
+        for k in 0..N_BODIES {
+            let (sin, cos) = initial_angle[k].sin_cos();
+            // Neck segments: origin halfway between their joints; head: origin at the OC.
+            let origin = if k + 1 < N_BODIES {
+                0.5 * (initial_joints[k] + initial_joints[k + 1])
+            } else {
+                initial_joints[k]
+            };
+            let cg_local = Vector2::new(TABLE3[k].cg.0, TABLE3[k].cg.1);
+            initial_cgs[k] = origin + rotate(sin, cos, cg_local);
+            // Back into the body frame: the inverse rotation is rotation by −θ.
+            joint_to_cg[k] = rotate(-sin, cos, initial_cgs[k] - initial_joints[k]);
+            if k + 1 < N_BODIES {
+                joint_to_joint[k] = rotate(-sin, cos, initial_joints[k + 1] - initial_joints[k]);
+            }
+        }
+
+        Geometry {
+            mass: TABLE3.map(|r| r.mass),
+            inertia: TABLE3.map(|r| r.inertia),
+            joint_to_cg,
+            joint_to_joint,
+            initial_angle,
+            first_joint,
+            initial_joints,
+            initial_cgs,
+        }
+    }
+
+    /// Occipital condyles (joint C1/C0) in the T1 frame, initial posture.
+    pub fn initial_oc(&self) -> Vector2<f64> {
+        self.initial_joints[N_BODIES - 1]
+    }
+
+    pub fn total_mass(&self) -> f64 {
+        self.mass.iter().sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Spec §3 tables, mm, rounded to 0.01 mm.
+    const JOINTS_MM: [(f64, f64); 8] = [
+        (3.31, 8.67),
+        (9.49, 24.93),
+        (14.15, 41.70),
+        (17.27, 58.82),
+        (18.80, 76.15),
+        (18.74, 93.55),
+        (17.09, 110.87),
+        (13.86, 127.97),
+    ];
+    const CGS_MM: [(f64, f64); 8] = [
+        (-1.27, 19.71),
+        (3.81, 35.49),
+        (7.73, 51.66),
+        (10.17, 68.21),
+        (10.97, 84.85),
+        (10.23, 101.70),
+        (7.80, 118.75),
+        (40.86, 170.97),
+    ];
+    const ORIENTATIONS_DEG: [f64; 8] = [20.8, 15.2, 10.0, 5.3, 0.0, -3.8, -5.0, 0.0];
+
+    fn assert_mm(name: &str, got: Vector2<f64>, want: (f64, f64)) {
+        let (x, z) = (got.x * 1e3, got.y * 1e3);
+        println!("{name}: ({x:.3}, {z:.3}) mm, spec ({:.2}, {:.2})", want.0, want.1);
+        assert!((x - want.0).abs() <= 0.006 && (z - want.1).abs() <= 0.006, "{name} off");
+    }
+
+    #[test]
+    fn joints_match_spec_table() {
+        let g = Geometry::himmetoglu2007();
+        for (k, want) in JOINTS_MM.iter().enumerate() {
+            assert_mm(&format!("J{k}"), g.initial_joints[k], *want);
+        }
+    }
+
+    #[test]
+    fn cgs_and_orientations_match_spec_table() {
+        let g = Geometry::himmetoglu2007();
+        for k in 0..N_BODIES {
+            assert_mm(&format!("CG {}", BODY_NAMES[k]), g.initial_cgs[k], CGS_MM[k]);
+            let deg = g.initial_angle[k].to_degrees();
+            assert!((deg - ORIENTATIONS_DEG[k]).abs() < 1e-9, "{}: {deg}", BODY_NAMES[k]);
+        }
+    }
+
+    #[test]
+    fn body_frame_vectors_rebuild_the_posture() {
+        let g = Geometry::himmetoglu2007();
+        for k in 0..N_BODIES - 1 {
+            let (s, c) = g.initial_angle[k].sin_cos();
+            let next = g.initial_joints[k] + rotate(s, c, g.joint_to_joint[k]);
+            assert!((next - g.initial_joints[k + 1]).norm() < 1e-15);
+            // Neck segment height is the chord length.
+            assert!((g.joint_to_joint[k].norm() - SEGMENT_HEIGHT).abs() < 1e-15);
+        }
+    }
+}

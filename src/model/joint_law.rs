@@ -1,0 +1,135 @@
+//! The intervertebral joint law (spec §5): τ = −s·M(q) − c(t)·q̇ + τ_pre, same at every joint.
+//! Angles here are flexion-positive, as in the paper.
+
+/// Non-linear rotational stiffness M(q) = a_f(e^{b_f q} − 1) in flexion, −a_e(e^{−b_e q} − 1) in
+/// extension, scaled by s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stiffness {
+    pub scale: f64,
+    pub flexion_a: f64,
+    pub flexion_b: f64,
+    pub extension_a: f64,
+    pub extension_b: f64,
+}
+
+impl Stiffness {
+    /// Restoring spring torque on the upper body, −s·M(q), N·m.
+    #[inline]
+    pub fn torque(&self, q: f64) -> f64 {
+        let m = if q >= 0.0 {
+            self.flexion_a * (self.flexion_b * q).exp_m1()
+        } else {
+            -self.extension_a * (-self.extension_b * q).exp_m1()
+        };
+        -self.scale * m
+    }
+
+    /// Elastic energy stored at angle q, ∫₀^q s·M, J (for energy checks).
+    pub fn potential(&self, q: f64) -> f64 {
+        let (a, b, x) = if q >= 0.0 {
+            (self.flexion_a, self.flexion_b, q)
+        } else {
+            (self.extension_a, self.extension_b, -q)
+        };
+        // ∫₀^x a(e^{bu} − 1) du = a((e^{bx} − 1)/b − x); exp_m1 keeps small angles accurate.
+        self.scale * a * ((b * x).exp_m1() / b - x)
+    }
+}
+
+/// The time-varying damping of the paper's Fig. 10 (active muscle following the SCM EMG pattern).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Damping {
+    pub passive: f64,
+    pub peak: f64,
+    /// Phase times measured from `t_impact`, s: rise start, peak reached, hold end, back to passive.
+    pub t_on: f64,
+    pub t_peak: f64,
+    pub t_hold: f64,
+    pub t_off: f64,
+    pub t_impact: f64,
+    /// false: c ≡ c_passive (cadaver, relaxed or passive use).
+    pub muscle_activity: bool,
+}
+
+impl Damping {
+    /// c(t), N·m·s/rad.
+    #[inline]
+    pub fn coefficient(&self, t: f64) -> f64 {
+        if !self.muscle_activity {
+            return self.passive;
+        }
+        let tau = t - self.t_impact;
+        let ramp = |from: f64, to: f64, t0: f64, t1: f64| from + (to - from) * (tau - t0) / (t1 - t0);
+        if tau < self.t_on || tau >= self.t_off {
+            self.passive
+        } else if tau < self.t_peak {
+            ramp(self.passive, self.peak, self.t_on, self.t_peak)
+        } else if tau < self.t_hold {
+            self.peak
+        } else {
+            ramp(self.peak, self.passive, self.t_hold, self.t_off)
+        }
+    }
+
+    /// Absolute times where c(t) has a kink; the integrator lands on them.
+    pub fn kinks(&self) -> [f64; 4] {
+        [self.t_on, self.t_peak, self.t_hold, self.t_off].map(|t| t + self.t_impact)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn stiffness() -> Stiffness {
+        Stiffness { scale: 0.75, flexion_a: 2.0, flexion_b: 10.0, extension_a: 3.0, extension_b: 8.0 }
+    }
+
+    #[test]
+    fn stiffness_restores_and_has_small_angle_slope_ab() {
+        let s = stiffness();
+        assert_eq!(s.torque(0.0), 0.0);
+        assert!(s.torque(0.1) < 0.0 && s.torque(-0.1) > 0.0);
+        let eps = 1e-7;
+        let slope_f = -(s.torque(eps) - s.torque(0.0)) / eps;
+        let slope_e = -(s.torque(0.0) - s.torque(-eps)) / eps;
+        println!("small-angle stiffness: flexion {slope_f:.6}, extension {slope_e:.6} N·m/rad");
+        assert!((slope_f - 0.75 * 20.0).abs() < 1e-4);
+        assert!((slope_e - 0.75 * 24.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn potential_is_integral_of_torque() {
+        let s = stiffness();
+        for &q in &[-0.3, -0.05, 0.02, 0.25] {
+            let n = 20000;
+            let h = q / n as f64;
+            // Midpoint rule of s·M = −torque.
+            let integral: f64 = (0..n).map(|i| -s.torque((i as f64 + 0.5) * h) * h).sum();
+            assert!((integral - s.potential(q)).abs() < 1e-8 * (1.0 + integral.abs()), "q={q}");
+        }
+    }
+
+    #[test]
+    fn damping_follows_the_five_phases() {
+        let d = Damping {
+            passive: 1.0,
+            peak: 5.0,
+            t_on: 0.075,
+            t_peak: 0.100,
+            t_hold: 0.150,
+            t_off: 0.250,
+            t_impact: 0.01,
+            muscle_activity: true,
+        };
+        let c = |t: f64| d.coefficient(t + 0.01);
+        assert_eq!(c(0.0), 1.0);
+        assert_eq!(c(0.0749), 1.0);
+        assert!((c(0.0875) - 3.0).abs() < 1e-12);
+        assert_eq!(c(0.12), 5.0);
+        assert!((c(0.2) - 3.0).abs() < 1e-12);
+        assert_eq!(c(0.3), 1.0);
+        let off = Damping { muscle_activity: false, ..d };
+        assert_eq!(off.coefficient(0.12), 1.0);
+    }
+}

@@ -1,0 +1,13 @@
+//! The physics: geometry, joint law, dynamics, integrator, criteria, pulses. No FMI in here.
+
+pub mod criteria;
+pub mod dynamics;
+pub mod geometry;
+pub mod integrator;
+pub mod joint_law;
+pub mod parameters;
+pub mod pulses;
+pub mod simulation;
+
+pub use parameters::Parameters;
+pub use simulation::{HeadNeck, Outputs, StepFailure, T1Input};

@@ -1,0 +1,74 @@
+//! The model's parameters (spec §5, §7) with their defaults, and the checks that involve more
+//! than one of them. Single-value ranges are declared in the variable table.
+
+use super::joint_law::{Damping, Stiffness};
+
+/// Which built-in pulse drives T1 (spec §8).
+pub const PULSE_NONE: i32 = 0;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Parameters {
+    pub stiffness: Stiffness,
+    pub damping: Damping,
+    /// m/s², along −z of the (tilted) sled frame.
+    pub gravity: f64,
+    /// Nose-up tilt of the sled x axis, rad.
+    pub sled_pitch: f64,
+    pub gravity_preload: bool,
+    /// Initial T1 rotation relative to S, rad, extension +.
+    pub t1_angle0: f64,
+    /// 0 none, 1 Stemper 1.83 m/s, 2 Stemper 2.58 m/s.
+    pub pulse: i32,
+    /// End of the NICmax window, s.
+    pub nic_window: f64,
+    /// A joint rotating further than this (rad, either way) ends the step with a discard.
+    pub joint_angle_limit: f64,
+}
+
+impl Default for Parameters {
+    /// PROVISIONAL defaults: the stiffness curve and damping magnitudes are placeholders until the
+    /// project's calibration against Stemper et al. 2004 exists (docs/model.md says so).
+    fn default() -> Self {
+        Parameters {
+            stiffness: Stiffness {
+                scale: 0.75,
+                flexion_a: 5.0,
+                flexion_b: 10.0,
+                extension_a: 5.0,
+                extension_b: 10.0,
+            },
+            damping: Damping {
+                passive: 0.5,
+                peak: 2.0,
+                t_on: 0.075,
+                t_peak: 0.100,
+                t_hold: 0.150,
+                t_off: 0.250,
+                t_impact: 0.0,
+                muscle_activity: true,
+            },
+            gravity: 9.81,
+            sled_pitch: 0.0,
+            gravity_preload: true,
+            t1_angle0: 0.0,
+            pulse: 2,
+            nic_window: 0.150,
+            joint_angle_limit: std::f64::consts::FRAC_PI_2,
+        }
+    }
+}
+
+impl Parameters {
+    /// Checks that combine parameters; each message names the variables involved.
+    pub fn check_consistency(&self) -> Result<(), String> {
+        let d = &self.damping;
+        let phases = [("damping.tOn", d.t_on), ("damping.tPeak", d.t_peak), ("damping.tHold", d.t_hold), ("damping.tOff", d.t_off)];
+        for pair in phases.windows(2) {
+            let ((a, ta), (b, tb)) = (pair[0], pair[1]);
+            if ta > tb {
+                return Err(format!("impossible damping timing: {a} = {ta} s is after {b} = {tb} s (need tOn <= tPeak <= tHold <= tOff)"));
+            }
+        }
+        Ok(())
+    }
+}

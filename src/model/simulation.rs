@@ -1,0 +1,448 @@
+//! The head–neck model as a time-stepping simulation: state, T1 driving, sub-stepped integration,
+//! interface outputs (extension-positive, spec §7) and running injury criteria.
+
+use nalgebra::{SVector, Vector2};
+
+use super::criteria::{nic, InjuryCriteria};
+use super::dynamics::{
+    forward_dynamics, inverse_dynamics, kinetic_energy, oc_acceleration, BaseMotion, Configuration,
+    JointVector,
+};
+use super::geometry::{rotate, Geometry, N_BODIES};
+use super::integrator::{Dopri5, IntegrationFailure, Tolerance};
+use super::parameters::Parameters;
+use super::pulses::{PulseLibrary, PulseTable};
+
+/// Integrator state: q (8), q̇ (8), T1 angle and rate (flexion +), T1 position and velocity in S,
+/// and v_rel, the NIC relative velocity.
+pub const N_STATE: usize = 2 * N_BODIES + 7;
+pub type State = SVector<f64, N_STATE>;
+const QD: usize = N_BODIES;
+const T1_ANGLE: usize = 2 * N_BODIES;
+const T1_OMEGA: usize = T1_ANGLE + 1;
+const T1_X: usize = T1_ANGLE + 2;
+const T1_Z: usize = T1_ANGLE + 3;
+const T1_VX: usize = T1_ANGLE + 4;
+const T1_VZ: usize = T1_ANGLE + 5;
+const V_REL: usize = T1_ANGLE + 6;
+
+/// Default relative tolerance when the master gives none.
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+/// Longest internal step, s: keeps the running maxima finely sampled.
+pub const MAX_STEP: f64 = 1e-3;
+const INITIAL_STEP: f64 = 1e-5;
+
+/// Absolute error scales per state component, multiplied by the relative tolerance.
+fn nominal_magnitudes() -> State {
+    let mut n = State::zeros();
+    for i in 0..N_BODIES {
+        n[i] = 0.01; // rad
+        n[QD + i] = 0.1; // rad/s
+    }
+    n[T1_ANGLE] = 0.01;
+    n[T1_OMEGA] = 0.1;
+    n[T1_X] = 1e-3;
+    n[T1_Z] = 1e-3;
+    n[T1_VX] = 0.01;
+    n[T1_VZ] = 0.01;
+    n[V_REL] = 0.01;
+    n
+}
+
+/// The FMU inputs: T1 accelerations (a_x, a_z in S, m/s²; α extension +, rad/s²), held or
+/// extrapolated linearly from the time they were set (first-order input derivatives).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct T1Input {
+    pub value: [f64; 3],
+    pub slope: [f64; 3],
+    pub since: f64,
+}
+
+impl T1Input {
+    pub const AX: usize = 0;
+    pub const AZ: usize = 1;
+    pub const ALPHA: usize = 2;
+
+    #[inline]
+    fn at(&self, t: f64) -> [f64; 3] {
+        let dt = t - self.since;
+        [0, 1, 2].map(|i| self.value[i] + self.slope[i] * dt)
+    }
+}
+
+/// Every output of spec §7, SI units, extension-positive angles.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    pub t1_x: f64,
+    pub t1_z: f64,
+    pub t1_angle: f64,
+    pub head_x: f64,
+    pub head_z: f64,
+    pub head_angle: f64,
+    pub head_angle_rel_t1: f64,
+    pub oc_x_rel_t1: f64,
+    pub oc_z_rel_t1: f64,
+    pub head_ax: f64,
+    pub head_az: f64,
+    pub head_omega: f64,
+    pub head_alpha: f64,
+    /// Index n − 1 for `joint[n]`: 0 = C1/C0 (OC) … 7 = T1/C7.
+    pub joint_angle: [f64; N_BODIES],
+    pub joint_torque: [f64; N_BODIES],
+    pub damping_coefficient: f64,
+    pub upper_neck: [f64; 3],
+    pub lower_neck: [f64; 3],
+    pub nic: f64,
+    pub nic_max: f64,
+    /// NFA, NFP, NEA, NEP.
+    pub nkm: [f64; 4],
+}
+
+/// Why a step could not be completed; the model stays at `time`, its last good point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StepFailure {
+    pub time: f64,
+    pub reason: String,
+}
+
+/// The parts of the model the equations of motion read, borrowed for one integration.
+struct Equations<'a> {
+    geom: &'a Geometry,
+    params: &'a Parameters,
+    pulse: Option<&'a PulseTable>,
+    input: &'a T1Input,
+    gravity: Vector2<f64>,
+    preload: &'a JointVector,
+}
+
+/// Everything the dynamics gives at one instant.
+struct Evaluation {
+    cfg: Configuration,
+    base: BaseMotion,
+    torque: JointVector,
+    qdd: JointVector,
+    a_rel: f64,
+}
+
+impl Equations<'_> {
+    fn base_motion(&self, t: f64, y: &State) -> BaseMotion {
+        let u = self.input.at(t);
+        let pulse = self.pulse.map_or(0.0, |p| p.at(t));
+        BaseMotion {
+            angle: y[T1_ANGLE],
+            omega: y[T1_OMEGA],
+            alpha: -u[T1Input::ALPHA],
+            accel: Vector2::new(u[T1Input::AX] + pulse, u[T1Input::AZ]),
+        }
+    }
+
+    fn joint_torques(&self, t: f64, y: &State) -> JointVector {
+        let c = self.params.damping.coefficient(t);
+        let s = &self.params.stiffness;
+        JointVector::from_fn(|i, _| s.torque(y[i]) - c * y[QD + i] + self.preload[i])
+    }
+
+    fn evaluate(&self, t: f64, y: &State) -> Evaluation {
+        let base = self.base_motion(t, y);
+        let q = y.fixed_rows::<N_BODIES>(0).into_owned();
+        let qd = y.fixed_rows::<N_BODIES>(QD).into_owned();
+        let cfg = Configuration::new(self.geom, &base, &q, &qd);
+        let torque = self.joint_torques(t, y);
+        let (qdd, bias) = forward_dynamics(self.geom, &cfg, &base, &torque, self.gravity);
+        let (t1_x_axis, _) = cfg.base_axes();
+        let a_rel = (base.accel - oc_acceleration(&cfg, &bias, &qdd)).dot(&t1_x_axis);
+        Evaluation { cfg, base, torque, qdd, a_rel }
+    }
+
+    fn derivative(&self, t: f64, y: &State) -> State {
+        let e = self.evaluate(t, y);
+        let mut d = State::zeros();
+        for i in 0..N_BODIES {
+            d[i] = y[QD + i];
+            d[QD + i] = e.qdd[i];
+        }
+        d[T1_ANGLE] = y[T1_OMEGA];
+        d[T1_OMEGA] = e.base.alpha;
+        d[T1_X] = y[T1_VX];
+        d[T1_Z] = y[T1_VZ];
+        d[T1_VX] = e.base.accel.x;
+        d[T1_VZ] = e.base.accel.y;
+        d[V_REL] = e.a_rel;
+        d
+    }
+
+    /// Interface outputs at (t, y); the criteria maxima are filled in by the caller.
+    fn outputs(&self, t: f64, y: &State) -> Outputs {
+        let e = self.evaluate(t, y);
+        let loads = inverse_dynamics(self.geom, &e.cfg, &e.base, &e.qdd, self.gravity);
+        let head = N_BODIES - 1;
+        let (head_x_axis, head_z_axis) = e.cfg.body_axes(head);
+        let (t1_x_axis, t1_z_axis) = e.cfg.base_axes();
+        let (ts, tc) = e.cfg.base_sin_cos;
+        let t1_pos = Vector2::new(y[T1_X], y[T1_Z]);
+        let (s0, c0) = (-self.params.t1_angle0).sin_cos();
+        let head_start = rotate(s0, c0, self.geom.initial_cgs[head]);
+        let head_disp = t1_pos + e.cfg.cgs[head] - head_start;
+        let oc_in_t1 = rotate(-ts, tc, e.cfg.joints[head]) - self.geom.initial_oc();
+        let joint_rotation: f64 = (0..N_BODIES).map(|i| y[i]).sum();
+        let head_accel = loads.cg_accel[head];
+        let upper = loads.force[head];
+        let lower = loads.force[0];
+        let mut out = Outputs {
+            t1_x: y[T1_X],
+            t1_z: y[T1_Z],
+            t1_angle: -y[T1_ANGLE],
+            head_x: head_disp.x,
+            head_z: head_disp.y,
+            head_angle: -(y[T1_ANGLE] + joint_rotation),
+            head_angle_rel_t1: -joint_rotation,
+            oc_x_rel_t1: oc_in_t1.x,
+            oc_z_rel_t1: oc_in_t1.y,
+            head_ax: head_accel.dot(&head_x_axis),
+            head_az: head_accel.dot(&head_z_axis),
+            head_omega: -e.cfg.omega[head],
+            head_alpha: -loads.alpha[head],
+            damping_coefficient: self.params.damping.coefficient(t),
+            upper_neck: [upper.dot(&head_x_axis), -upper.dot(&head_z_axis), -e.torque[head]],
+            lower_neck: [lower.dot(&t1_x_axis), -lower.dot(&t1_z_axis), -e.torque[0]],
+            nic: nic(e.a_rel, y[V_REL]),
+            ..Outputs::default()
+        };
+        for n in 0..N_BODIES {
+            let joint = N_BODIES - 1 - n;
+            out.joint_angle[n] = -y[joint];
+            out.joint_torque[n] = -e.torque[joint];
+        }
+        out
+    }
+}
+
+/// The head–neck model, ready to be stepped once initialized.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HeadNeck {
+    pub params: Parameters,
+    geometry: Geometry,
+    pulses: Option<PulseLibrary>,
+    time: f64,
+    state: State,
+    derivative: State,
+    integrator: Dopri5,
+    tolerance: f64,
+    preload: JointVector,
+    criteria: InjuryCriteria,
+    input: T1Input,
+    outputs: Outputs,
+}
+
+impl HeadNeck {
+    /// A model with the default parameters; `pulses` may be None when only inputs drive T1.
+    pub fn new(pulses: Option<PulseLibrary>) -> Self {
+        HeadNeck {
+            params: Parameters::default(),
+            geometry: Geometry::himmetoglu2007(),
+            pulses,
+            time: 0.0,
+            state: State::zeros(),
+            derivative: State::zeros(),
+            integrator: Dopri5::new(INITIAL_STEP, MAX_STEP),
+            tolerance: DEFAULT_TOLERANCE,
+            preload: JointVector::zeros(),
+            criteria: InjuryCriteria::default(),
+            input: T1Input::default(),
+            outputs: Outputs::default(),
+        }
+    }
+
+    pub fn geometry(&self) -> &Geometry {
+        &self.geometry
+    }
+
+    /// Puts the model in its initial posture at `start_time`: checks the parameters, computes the
+    /// gravity preload (static equilibrium of the initial posture) and the outputs at the start.
+    pub fn initialize(&mut self, start_time: f64, tolerance: f64) -> Result<(), String> {
+        self.params.check_consistency()?;
+        if self.params.pulse != super::parameters::PULSE_NONE {
+            match &self.pulses {
+                None => return Err(format!("pulse = {} needs the pulse tables, but no resource folder was given", self.params.pulse)),
+                Some(lib) if lib.get(self.params.pulse).is_none() => {
+                    return Err(format!("pulse = {} is not a built-in pulse (0 none, 1 or 2)", self.params.pulse));
+                }
+                Some(_) => {}
+            }
+        }
+        self.time = start_time;
+        self.tolerance = tolerance;
+        self.integrator = Dopri5::new(INITIAL_STEP, MAX_STEP);
+        self.state = State::zeros();
+        self.state[T1_ANGLE] = -self.params.t1_angle0;
+        self.input.since = start_time;
+        self.preload = if self.params.gravity_preload { self.static_gravity_torques() } else { JointVector::zeros() };
+        self.derivative = self.equations().derivative(start_time, &self.state);
+        let out = self.equations().outputs(start_time, &self.state);
+        self.criteria = InjuryCriteria::start(start_time, out.nic, out.upper_neck[0], out.upper_neck[2], self.nic_window_end());
+        self.outputs = self.with_criteria(out);
+        Ok(())
+    }
+
+    /// Joint torques that hold the initial posture still under gravity on a resting T1.
+    fn static_gravity_torques(&self) -> JointVector {
+        let base = BaseMotion { angle: self.state[T1_ANGLE], ..BaseMotion::default() };
+        let z = JointVector::zeros();
+        let cfg = Configuration::new(&self.geometry, &base, &z, &z);
+        inverse_dynamics(&self.geometry, &cfg, &base, &z, self.gravity_vector()).torque
+    }
+
+    fn gravity_vector(&self) -> Vector2<f64> {
+        let (s, c) = self.params.sled_pitch.sin_cos();
+        -self.params.gravity * Vector2::new(s, c)
+    }
+
+    fn nic_window_end(&self) -> f64 {
+        self.params.nic_window
+    }
+
+    fn equations(&self) -> Equations<'_> {
+        Equations {
+            geom: &self.geometry,
+            params: &self.params,
+            pulse: self.pulses.as_ref().and_then(|p| p.get(self.params.pulse)),
+            input: &self.input,
+            gravity: self.gravity_vector(),
+            preload: &self.preload,
+        }
+    }
+
+    fn with_criteria(&self, mut out: Outputs) -> Outputs {
+        out.nic_max = self.criteria.nic_max;
+        out.nkm = self.criteria.nkm;
+        out
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn outputs(&self) -> &Outputs {
+        &self.outputs
+    }
+
+    pub fn input(&self) -> &T1Input {
+        &self.input
+    }
+
+    /// Sets one input's value (index T1Input::AX, AZ, ALPHA) from now on; its slope stays.
+    pub fn set_input(&mut self, index: usize, value: f64) {
+        self.rebase_input();
+        self.input.value[index] = value;
+    }
+
+    /// Sets one input's first time derivative from now on.
+    pub fn set_input_slope(&mut self, index: usize, slope: f64) {
+        self.rebase_input();
+        self.input.slope[index] = slope;
+    }
+
+    /// Moves the input's reference time to now, keeping the current values.
+    fn rebase_input(&mut self) {
+        if self.input.since != self.time {
+            self.input.value = self.input.at(self.time);
+            self.input.since = self.time;
+        }
+    }
+
+    /// Times in (t, t_end) where the driving has a kink: pulse samples, damping phase changes,
+    /// the end of the NIC window. Landing on them keeps the error control honest.
+    fn next_breakpoint(&self, t: f64, t_end: f64) -> f64 {
+        let mut next = t_end;
+        let mut consider = |b: f64| {
+            if b > t && b < next {
+                next = b;
+            }
+        };
+        if let Some(p) = self.pulses.as_ref().and_then(|p| p.get(self.params.pulse)) {
+            let i = p.times.partition_point(|&s| s <= t);
+            if let Some(&b) = p.times.get(i) {
+                consider(b);
+            }
+        }
+        if self.params.damping.muscle_activity {
+            self.params.damping.kinks().into_iter().for_each(&mut consider);
+        }
+        consider(self.nic_window_end());
+        next
+    }
+
+    /// Integrates to `t_end`. On failure the model is left at its last good point.
+    pub fn advance_to(&mut self, t_end: f64) -> Result<(), StepFailure> {
+        let tol = Tolerance { relative: self.tolerance, absolute: self.tolerance * nominal_magnitudes() };
+        let limit = self.params.joint_angle_limit;
+        let window_end = self.nic_window_end();
+        let mut t = self.time;
+        let mut y = self.state;
+        let mut integrator = self.integrator;
+        let mut criteria = self.criteria;
+        let mut implausible: Option<(f64, usize, f64)> = None;
+        let result = {
+            let eq = self.equations();
+            // The inputs may have changed at this communication point: start from a fresh derivative.
+            let mut dydt = eq.derivative(t, &y);
+            let mut f = |t: f64, y: &State| eq.derivative(t, y);
+            let mut result = Ok(());
+            while t < t_end && result.is_ok() && implausible.is_none() {
+                let stop = self.next_breakpoint(t, t_end);
+                result = integrator.advance(&mut f, &tol, &mut t, &mut y, &mut dydt, stop, |ts, ys, _| {
+                    let out = eq.outputs(ts, ys);
+                    criteria.update(ts, out.nic, out.upper_neck[0], out.upper_neck[2], window_end);
+                    if let Some(i) = (0..N_BODIES).find(|&i| ys[i].abs() > limit) {
+                        implausible = Some((ts, i, ys[i]));
+                        return false;
+                    }
+                    true
+                });
+            }
+            self.derivative = dydt;
+            result
+        };
+        self.time = if t >= t_end { t_end } else { t };
+        self.state = y;
+        self.integrator = integrator;
+        self.criteria = criteria;
+        let out = self.equations().outputs(self.time, &self.state);
+        self.outputs = self.with_criteria(out);
+        if let Some((time, joint, angle)) = implausible {
+            return Err(StepFailure {
+                time,
+                reason: format!(
+                    "joint[{}] rotated {:.4} rad, beyond jointAngleLimit = {} rad: the model is outside its validity",
+                    N_BODIES - joint,
+                    -angle,
+                    limit
+                ),
+            });
+        }
+        match result {
+            Ok(()) | Err(IntegrationFailure::Stopped { .. }) => Ok(()),
+            Err(e) => Err(StepFailure { time: self.time, reason: e.to_string() }),
+        }
+    }
+
+    /// Mechanical energy relative to T1 (kinetic + elastic + gravitational), J. Meaningful as a
+    /// conserved quantity when T1 moves with constant velocity and damping is zero.
+    pub fn mechanical_energy(&self) -> f64 {
+        let y = &self.state;
+        let base = BaseMotion { angle: y[T1_ANGLE], omega: y[T1_OMEGA], ..BaseMotion::default() };
+        let q = y.fixed_rows::<N_BODIES>(0).into_owned();
+        let qd = y.fixed_rows::<N_BODIES>(QD).into_owned();
+        let cfg = Configuration::new(&self.geometry, &base, &q, &qd);
+        let elastic: f64 = (0..N_BODIES).map(|i| self.params.stiffness.potential(q[i])).sum();
+        let g = self.gravity_vector();
+        let gravitational: f64 = (0..N_BODIES).map(|k| -self.geometry.mass[k] * g.dot(&cfg.cgs[k])).sum();
+        let preload_work: f64 = -(0..N_BODIES).map(|i| self.preload[i] * q[i]).sum::<f64>();
+        kinetic_energy(&self.geometry, &cfg, &qd) + elastic + gravitational + preload_work
+    }
+
+    /// The largest |q_i| now, rad.
+    pub fn max_joint_rotation(&self) -> f64 {
+        (0..N_BODIES).map(|i| self.state[i].abs()).fold(0.0, f64::max)
+    }
+}
