@@ -1,0 +1,224 @@
+//! Physics-level checks of issue #2, on the model without FMI. Each prints the figure it checks.
+
+use std::path::Path;
+
+use headneck::model::pulses::PulseLibrary;
+use headneck::model::{HeadNeck, Outputs, T1Input};
+
+fn pulses() -> PulseLibrary {
+    PulseLibrary::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("data/stemper2004")).unwrap()
+}
+
+/// Every output as (name, value), to compare runs channel by channel.
+fn channels(o: &Outputs) -> Vec<(String, f64)> {
+    let mut v = vec![
+        ("T1.x".into(), o.t1_x),
+        ("T1.z".into(), o.t1_z),
+        ("T1.angle".into(), o.t1_angle),
+        ("head.x".into(), o.head_x),
+        ("head.z".into(), o.head_z),
+        ("head.angle".into(), o.head_angle),
+        ("head.angleRelT1".into(), o.head_angle_rel_t1),
+        ("OC.xRelT1".into(), o.oc_x_rel_t1),
+        ("OC.zRelT1".into(), o.oc_z_rel_t1),
+        ("head.ax".into(), o.head_ax),
+        ("head.az".into(), o.head_az),
+        ("head.omega".into(), o.head_omega),
+        ("head.alpha".into(), o.head_alpha),
+        ("damping.coefficient".into(), o.damping_coefficient),
+        ("upperNeck.Fx".into(), o.upper_neck[0]),
+        ("upperNeck.Fz".into(), o.upper_neck[1]),
+        ("upperNeck.My".into(), o.upper_neck[2]),
+        ("lowerNeck.Fx".into(), o.lower_neck[0]),
+        ("lowerNeck.Fz".into(), o.lower_neck[1]),
+        ("lowerNeck.My".into(), o.lower_neck[2]),
+        ("NIC".into(), o.nic),
+        ("NICmax".into(), o.nic_max),
+    ];
+    for n in 0..8 {
+        v.push((format!("joint[{}].angle", n + 1), o.joint_angle[n]));
+        v.push((format!("joint[{}].torque", n + 1), o.joint_torque[n]));
+    }
+    for (i, name) in ["NFA", "NFP", "NEA", "NEP"].iter().enumerate() {
+        v.push((format!("Nkm.{name}"), o.nkm[i]));
+    }
+    v
+}
+
+/// Runs with communication step `h` to `t_end`, recording outputs at every step.
+fn run(model: &mut HeadNeck, h: f64, t_end: f64) -> Vec<(f64, Outputs)> {
+    let n = (t_end / h).round() as usize;
+    let mut rec = vec![(model.time(), *model.outputs())];
+    for i in 1..=n {
+        model.advance_to(i as f64 * h).unwrap();
+        rec.push((model.time(), *model.outputs()));
+    }
+    rec
+}
+
+/// Running maxima are maxima over the integrator's internal steps (spec §7): another step grid
+/// samples the peak elsewhere, an error of order ½|f''|h² ≈ (h/T)² of the peak for internal steps
+/// h ≈ 50 µs and peak widths T ≈ 10 ms, i.e. ~3e-5. They are checked against this bound.
+const SAMPLED_MAXIMUM_BOUND: f64 = 1e-4;
+
+fn is_sampled_maximum(name: &str) -> bool {
+    name == "NICmax" || name.starts_with("Nkm.")
+}
+
+/// Largest difference of each channel between two recordings at times they share, relative to
+/// the channel's peak magnitude in `a`; returns the worst instantaneous channel and the worst
+/// running maximum.
+fn worst_relative_difference(a: &[(f64, Outputs)], b: &[(f64, Outputs)]) -> ((String, f64), (String, f64)) {
+    let names = channels(&a[0].1);
+    let mut worst = (String::new(), 0.0);
+    let mut worst_max = (String::new(), 0.0);
+    for (c, (name, _)) in names.iter().enumerate() {
+        let peak = a.iter().map(|(_, o)| channels(o)[c].1.abs()).fold(0.0, f64::max);
+        if peak == 0.0 {
+            continue;
+        }
+        let mut diff: f64 = 0.0;
+        for (ta, oa) in a {
+            if let Some((_, ob)) = b.iter().find(|(tb, _)| (tb - ta).abs() < 1e-12) {
+                diff = diff.max((channels(oa)[c].1 - channels(ob)[c].1).abs());
+            }
+        }
+        let slot = if is_sampled_maximum(name) { &mut worst_max } else { &mut worst };
+        if diff / peak > slot.1 {
+            *slot = (name.clone(), diff / peak);
+        }
+    }
+    (worst, worst_max)
+}
+
+/// Prints and checks both kinds of channel.
+fn assert_close(what: &str, a: &[(f64, Outputs)], b: &[(f64, Outputs)], bound: f64) {
+    let ((name, rel), (max_name, max_rel)) = worst_relative_difference(a, b);
+    println!("{what}: worst channel {name}, difference {rel:.3e} of its peak (bound {bound:e}); worst running maximum {max_name}, {max_rel:.3e} (bound {SAMPLED_MAXIMUM_BOUND:e})");
+    assert!(rel < bound, "{name}: {rel}");
+    assert!(max_rel < SAMPLED_MAXIMUM_BOUND, "{max_name}: {max_rel}");
+}
+
+fn default_case(tolerance: f64) -> HeadNeck {
+    let mut m = HeadNeck::new(Some(pulses()));
+    m.initialize(0.0, tolerance).unwrap();
+    m
+}
+
+#[test]
+fn energy_is_conserved_without_damping_gravity_and_input() {
+    let tol = 1e-6;
+    let mut m = HeadNeck::new(None);
+    m.params.pulse = 0;
+    m.params.gravity = 0.0;
+    m.params.damping.passive = 0.0;
+    m.params.damping.muscle_activity = false;
+    m.initialize(0.0, tol).unwrap();
+    // Set the chain swinging with a short push of T1, then leave it alone for 1 s.
+    m.set_input(T1Input::AX, 30.0);
+    m.advance_to(0.02).unwrap();
+    m.set_input(T1Input::AX, 0.0);
+    // T1 now moves at constant velocity (an inertial frame): energy relative to T1 is conserved.
+    let e0 = m.mechanical_energy();
+    let mut drift: f64 = 0.0;
+    for i in 1..=1000 {
+        m.advance_to(0.02 + i as f64 * 1e-3).unwrap();
+        drift = drift.max((m.mechanical_energy() - e0).abs());
+    }
+    println!("energy {e0:.6e} J, max drift over 1 s {drift:.3e} J = {:.3e} relative (tolerance {tol:e}); max |q| {:.3} rad",
+        drift / e0, m.max_joint_rotation());
+    assert!(e0 > 1e-3, "the chain must actually move");
+    assert!(drift / e0 <= tol, "relative energy drift {} exceeds the tolerance", drift / e0);
+}
+
+#[test]
+fn stays_at_rest_under_gravity_with_preload_and_no_input() {
+    for (angle0, pitch) in [(0.0, 0.0), (0.2, 0.17)] {
+        let mut m = HeadNeck::new(None);
+        m.params.pulse = 0;
+        m.params.t1_angle0 = angle0;
+        m.params.sled_pitch = pitch;
+        m.initialize(0.0, 1e-6).unwrap();
+        let mut worst: f64 = 0.0;
+        for i in 1..=100 {
+            m.advance_to(i as f64 * 0.01).unwrap();
+            worst = worst.max(m.max_joint_rotation());
+        }
+        println!("T1.angle0 {angle0}, sledPitch {pitch}: max |q| over 1 s = {worst:e} rad");
+        assert!(worst < 1e-9);
+    }
+}
+
+#[test]
+fn without_preload_gravity_moves_the_head() {
+    let mut m = HeadNeck::new(None);
+    m.params.pulse = 0;
+    m.params.gravity_preload = false;
+    m.initialize(0.0, 1e-6).unwrap();
+    m.advance_to(0.2).unwrap();
+    println!("no preload: max |q| after 0.2 s = {:e} rad", m.max_joint_rotation());
+    assert!(m.max_joint_rotation() > 1e-3);
+}
+
+#[test]
+fn halving_the_tolerance_changes_outputs_within_the_tolerance() {
+    for tol in [1e-5, 1e-6] {
+        let a = run(&mut default_case(tol), 1e-3, 0.3);
+        let b = run(&mut default_case(tol / 2.0), 1e-3, 0.3);
+        // Global error grows from the local error control over ~10^3–10^4 steps; we allow 10×tol
+        // of each channel's peak.
+        assert_close(&format!("tolerance {tol:e} vs {:e}", tol / 2.0), &a, &b, 10.0 * tol);
+    }
+}
+
+#[test]
+fn communication_step_does_not_change_the_outputs() {
+    let tol = 1e-6;
+    let fine = run(&mut default_case(tol), 1e-4, 0.3);
+    for h in [1e-3, 1e-2] {
+        let coarse = run(&mut default_case(tol), h, 0.3);
+        assert_close(&format!("communication step {h} s vs 0.1 ms"), &coarse, &fine, 10.0 * tol);
+    }
+}
+
+/// Feeding the Stemper table through the T1.ax input, piecewise linear with first-order input
+/// derivatives at its samples, reproduces the built-in pulse.
+#[test]
+fn input_signal_equals_built_in_pulse() {
+    let tol = 1e-6;
+    let lib = pulses();
+    let table = lib.get(2).unwrap().clone();
+    let builtin = run(&mut default_case(tol), 1e-3, 0.3);
+    let mut m = HeadNeck::new(Some(lib));
+    m.params.pulse = 0;
+    m.initialize(0.0, tol).unwrap();
+    let mut rec = vec![(0.0, *m.outputs())];
+    let last_sample = *table.times.last().unwrap();
+    for i in 1..=300 {
+        let t0 = (i - 1) as f64 * 1e-3;
+        let t1 = i as f64 * 1e-3;
+        // The table drops to zero after its last sample: start each interval from the value just
+        // after t0 and end it at the value just before t1.
+        let a0 = if t0 >= last_sample { 0.0 } else { table.at(t0) };
+        let a1 = table.at(t1);
+        m.set_input(T1Input::AX, a0);
+        m.set_input_slope(T1Input::AX, (a1 - a0) / 1e-3);
+        m.advance_to(t1).unwrap();
+        rec.push((m.time(), *m.outputs()));
+    }
+    assert_close("input-driven vs built-in pulse", &builtin, &rec, 10.0 * tol);
+}
+
+#[test]
+fn default_case_peaks() {
+    let rec = run(&mut default_case(1e-6), 1e-3, 0.3);
+    for (c, (name, _)) in channels(&rec[0].1).iter().enumerate() {
+        let (t, v) = rec
+            .iter()
+            .map(|(t, o)| (*t, channels(o)[c].1))
+            .fold((0.0, 0.0_f64), |best, x| if x.1.abs() > best.1.abs() { x } else { best });
+        println!("{name:22} peak {v:12.5} at {:6.1} ms", t * 1e3);
+    }
+    let last = rec.last().unwrap().1;
+    assert!(last.head_angle_rel_t1 != 0.0);
+}
