@@ -5,3 +5,10 @@
 //! - [`fmi2`]: the FMI layer (C types, exports, state machine, logging, saved state).
 
 pub mod model;
+pub mod snapshot;
+pub mod fmi2;
+pub mod head_neck_fmu;
+pub mod variables;
+
+/// The model the exported fmi2 functions serve.
+pub type ExportedModel = head_neck_fmu::HeadNeckFmu;

@@ -12,6 +12,7 @@ use super::geometry::{rotate, Geometry, N_BODIES};
 use super::integrator::{Dopri5, IntegrationFailure, Tolerance};
 use super::parameters::Parameters;
 use super::pulses::{PulseLibrary, PulseTable};
+use crate::snapshot::{FieldVisitor, Snapshot};
 
 /// Integrator state: q (8), q̇ (8), T1 angle and rate (flexion +), T1 position and velocity in S,
 /// and v_rel, the NIC relative velocity.
@@ -444,5 +445,69 @@ impl HeadNeck {
     /// The largest |q_i| now, rad.
     pub fn max_joint_rotation(&self) -> f64 {
         (0..N_BODIES).map(|i| self.state[i].abs()).fold(0.0, f64::max)
+    }
+}
+
+impl HeadNeck {
+    /// Back to the default parameters and the initial state, keeping the pulse tables.
+    pub fn reset(&mut self) {
+        *self = HeadNeck::new(self.pulses.take());
+    }
+}
+
+impl Snapshot for Parameters {
+    fn visit(&mut self, v: &mut dyn FieldVisitor) {
+        let s = &mut self.stiffness;
+        for x in [&mut s.scale, &mut s.flexion_a, &mut s.flexion_b, &mut s.extension_a, &mut s.extension_b] {
+            v.real(x);
+        }
+        let d = &mut self.damping;
+        for x in [&mut d.passive, &mut d.peak, &mut d.t_on, &mut d.t_peak, &mut d.t_hold, &mut d.t_off, &mut d.t_impact] {
+            v.real(x);
+        }
+        v.boolean(&mut d.muscle_activity);
+        for x in [&mut self.gravity, &mut self.sled_pitch, &mut self.t1_angle0, &mut self.nic_window, &mut self.joint_angle_limit] {
+            v.real(x);
+        }
+        v.boolean(&mut self.gravity_preload);
+        v.integer(&mut self.pulse);
+    }
+}
+
+impl Snapshot for Outputs {
+    fn visit(&mut self, v: &mut dyn FieldVisitor) {
+        for x in [
+            &mut self.t1_x, &mut self.t1_z, &mut self.t1_angle, &mut self.head_x, &mut self.head_z,
+            &mut self.head_angle, &mut self.head_angle_rel_t1, &mut self.oc_x_rel_t1, &mut self.oc_z_rel_t1,
+            &mut self.head_ax, &mut self.head_az, &mut self.head_omega, &mut self.head_alpha,
+            &mut self.damping_coefficient, &mut self.nic, &mut self.nic_max,
+        ] {
+            v.real(x);
+        }
+        v.reals(&mut self.joint_angle);
+        v.reals(&mut self.joint_torque);
+        v.reals(&mut self.upper_neck);
+        v.reals(&mut self.lower_neck);
+        v.reals(&mut self.nkm);
+    }
+}
+
+/// Everything that evolves, so a restored model continues bitwise as the original would.
+impl Snapshot for HeadNeck {
+    fn visit(&mut self, v: &mut dyn FieldVisitor) {
+        self.params.visit(v);
+        v.real(&mut self.time);
+        v.reals(self.state.as_mut_slice());
+        v.reals(self.derivative.as_mut_slice());
+        v.real(&mut self.integrator.next_step);
+        v.real(&mut self.integrator.max_step);
+        v.real(&mut self.tolerance);
+        v.reals(self.preload.as_mut_slice());
+        v.real(&mut self.criteria.nic_max);
+        v.reals(&mut self.criteria.nkm);
+        v.reals(&mut self.input.value);
+        v.reals(&mut self.input.slope);
+        v.real(&mut self.input.since);
+        self.outputs.visit(v);
     }
 }

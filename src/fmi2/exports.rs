@@ -1,0 +1,542 @@
+//! The 34 FMI 2.0 Co-Simulation functions, exported with the C ABI of the official headers.
+//!
+//! Every export checks its pointers before touching them and runs its body inside
+//! `catch_unwind`: a panic is logged, poisons the instance (fmi2Fatal) and never unwinds into the
+//! importer.
+
+use std::ffi::{c_char, c_int, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+
+use super::description::Access;
+use super::instance::{error, Function, Instance, Outcome, Value};
+use super::logging::Logger;
+use super::model::FmuModel;
+use super::resource_uri;
+use super::types::*;
+
+type M = crate::ExportedModel;
+type Inst = Instance<M>;
+
+const ERROR: c_int = Status::Error as c_int;
+const FATAL: c_int = Status::Fatal as c_int;
+
+/// The message of a caught panic.
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Runs `body` on the instance behind `c` with the state-machine check of `function`.
+fn dispatch(c: Fmi2Component, name: &str, function: Function, body: impl FnOnce(&mut Inst) -> Outcome) -> c_int {
+    if c.is_null() {
+        return ERROR;
+    }
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: a non-NULL component is one fmi2Instantiate returned and not yet freed.
+        let inst = unsafe { &mut *(c as *mut Inst) };
+        inst.call(name, function, body)
+    }));
+    match result {
+        Ok(status) => status as c_int,
+        Err(payload) => {
+            // SAFETY: as above; the panicking borrow has ended with the unwind.
+            let inst = unsafe { &mut *(c as *mut Inst) };
+            inst.fail(super::instance::Failure {
+                status: Status::Fatal,
+                message: format!("{name}: internal error, the instance is unusable: {}", panic_text(&*payload)),
+            });
+            FATAL
+        }
+    }
+}
+
+/// A slice from a C array; NULL is fine only when the length is 0.
+unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], super::instance::Failure> {
+    if n == 0 {
+        Ok(&[])
+    } else if ptr.is_null() {
+        Err(error(format!("{what} is NULL but its length is {n}")))
+    } else {
+        // SAFETY: the importer passes n valid elements.
+        Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+    }
+}
+
+unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], super::instance::Failure> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if ptr.is_null() {
+        Err(error(format!("{what} is NULL but its length is {n}")))
+    } else {
+        // SAFETY: the importer passes room for n elements.
+        Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+    }
+}
+
+unsafe fn c_str<'a>(ptr: Fmi2String) -> Option<&'a str> {
+    if ptr.is_null() {
+        None
+    } else {
+        // SAFETY: the importer passes a NUL-terminated string.
+        unsafe { CStr::from_ptr(ptr) }.to_str().ok()
+    }
+}
+
+// ---- platform --------------------------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+// ---- creation and destruction ----------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: Fmi2String,
+    fmu_type: c_int,
+    fmu_guid: Fmi2String,
+    fmu_resource_location: Fmi2String,
+    functions: *const CallbackFunctions,
+    _visible: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
+) -> Fmi2Component {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: NULL is checked; otherwise the importer passes a valid callbacks struct.
+        let callbacks = if functions.is_null() { None } else { Some(unsafe { *functions }) };
+        let (logger_fn, env) = callbacks.map_or((None, std::ptr::null_mut()), |f| (f.logger, f.component_environment));
+        // SAFETY: strings from the importer are NUL-terminated or NULL.
+        let name = unsafe { c_str(instance_name) }.unwrap_or("");
+        let logger = Logger::new(logger_fn, env, name, logging_on != FMI2_FALSE);
+        let refuse = |message: String| {
+            logger.log(Status::Error, &format!("fmi2Instantiate: {message}"));
+            std::ptr::null_mut()
+        };
+        if name.is_empty() {
+            return refuse("instanceName is NULL, empty or not UTF-8".into());
+        }
+        if fmu_type != FMI2_CO_SIMULATION {
+            return refuse(format!("fmuType = {fmu_type}: this FMU supports Co-Simulation (fmi2CoSimulation = 1) only"));
+        }
+        let guid = M::description().guid(&M::defaults());
+        // SAFETY: as above.
+        match unsafe { c_str(fmu_guid) } {
+            Some(g) if g == guid => {}
+            other => return refuse(format!("wrong GUID {:?}: this binary is {guid}; the modelDescription.xml does not belong to it", other.unwrap_or("(NULL)"))),
+        }
+        // NULL or empty: no resources (the built-in pulses are then unavailable).
+        let resources: Option<PathBuf> = if fmu_resource_location.is_null() {
+            None
+        } else {
+            // SAFETY: as above.
+            match unsafe { c_str(fmu_resource_location) } {
+                None => return refuse("fmuResourceLocation is not UTF-8".into()),
+                Some("") => None,
+                Some(uri) => match resource_uri::to_path(uri) {
+                    Ok(p) => Some(p),
+                    Err(m) => return refuse(m),
+                },
+            }
+        };
+        match M::instantiate(resources.as_deref()) {
+            Ok(model) => {
+                let inst = Box::new(Instance::new(model, guid, logger));
+                inst.log_event(&format!("instantiated, resources {:?}", resources));
+                Box::into_raw(inst) as Fmi2Component
+            }
+            Err(m) => refuse(m),
+        }
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    // SAFETY: c came from fmi2Instantiate and is freed exactly once, here.
+    let _ = catch_unwind(AssertUnwindSafe(|| drop(unsafe { Box::from_raw(c as *mut Inst) })));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: Fmi2Component,
+    logging_on: Fmi2Boolean,
+    n_categories: usize,
+    categories: *const Fmi2String,
+) -> c_int {
+    dispatch(c, "fmi2SetDebugLogging", Function::SetDebugLogging, |inst| {
+        let ptrs = unsafe { slice(categories, n_categories, "categories") }?;
+        let mut names = Vec::with_capacity(ptrs.len());
+        for &p in ptrs {
+            names.push(unsafe { c_str(p) }.ok_or_else(|| error("fmi2SetDebugLogging: a category name is NULL or not UTF-8"))?);
+        }
+        let unknown = inst.logger.configure(logging_on != FMI2_FALSE, &names);
+        if unknown.is_empty() {
+            Ok(Status::Ok)
+        } else {
+            inst.logger.log(Status::Warning, &format!("fmi2SetDebugLogging: unknown log categories {unknown:?} ignored"));
+            Ok(Status::Warning)
+        }
+    })
+}
+
+// ---- initialization, termination, reset ------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2SetupExperiment(
+    c: Fmi2Component,
+    tolerance_defined: Fmi2Boolean,
+    tolerance: f64,
+    start_time: f64,
+    stop_time_defined: Fmi2Boolean,
+    stop_time: f64,
+) -> c_int {
+    dispatch(c, "fmi2SetupExperiment", Function::SetupExperiment, |inst| {
+        inst.setup_experiment(
+            (tolerance_defined != FMI2_FALSE).then_some(tolerance),
+            start_time,
+            (stop_time_defined != FMI2_FALSE).then_some(stop_time),
+        )
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> c_int {
+    dispatch(c, "fmi2EnterInitializationMode", Function::EnterInitializationMode, Inst::enter_initialization_mode)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> c_int {
+    dispatch(c, "fmi2ExitInitializationMode", Function::ExitInitializationMode, Inst::exit_initialization_mode)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2Terminate(c: Fmi2Component) -> c_int {
+    dispatch(c, "fmi2Terminate", Function::Terminate, Inst::terminate)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2Reset(c: Fmi2Component) -> c_int {
+    dispatch(c, "fmi2Reset", Function::Reset, Inst::reset)
+}
+
+// ---- getting and setting values --------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut f64) -> c_int {
+    dispatch(c, "fmi2GetReal", Function::Get, |inst| {
+        let vrs = unsafe { slice(vr, nvr, "fmi2GetReal: vr") }?;
+        let out = unsafe { slice_mut(value, nvr, "fmi2GetReal: value") }?;
+        inst.get("fmi2GetReal", "Real", vrs, out, |a, m| match a {
+            Access::Real { get, .. } => Some(get(m)),
+            _ => None,
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2Integer) -> c_int {
+    dispatch(c, "fmi2GetInteger", Function::Get, |inst| {
+        let vrs = unsafe { slice(vr, nvr, "fmi2GetInteger: vr") }?;
+        let out = unsafe { slice_mut(value, nvr, "fmi2GetInteger: value") }?;
+        inst.get("fmi2GetInteger", "Integer", vrs, out, |a, m| match a {
+            Access::Integer { get, .. } => Some(get(m)),
+            _ => None,
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2Boolean) -> c_int {
+    dispatch(c, "fmi2GetBoolean", Function::Get, |inst| {
+        let vrs = unsafe { slice(vr, nvr, "fmi2GetBoolean: vr") }?;
+        let out = unsafe { slice_mut(value, nvr, "fmi2GetBoolean: value") }?;
+        inst.get("fmi2GetBoolean", "Boolean", vrs, out, |a, m| match a {
+            Access::Boolean { get, .. } => Some(if get(m) { FMI2_TRUE } else { FMI2_FALSE }),
+            _ => None,
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2String) -> c_int {
+    dispatch(c, "fmi2GetString", Function::Get, |inst| {
+        let vrs = unsafe { slice(vr, nvr, "fmi2GetString: vr") }?;
+        let out = unsafe { slice_mut(value, nvr, "fmi2GetString: value") }?;
+        // The model has no String variables: any value reference is unknown.
+        inst.get("fmi2GetString", "String", vrs, out, |_, _| None)
+    })
+}
+
+/// The common part of the four Set functions.
+unsafe fn set_values<T: Copy>(
+    c: Fmi2Component,
+    name: &str,
+    type_name: &str,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    convert: impl Fn(T) -> Value,
+) -> c_int {
+    dispatch(c, name, Function::Set, |inst| {
+        let vrs = unsafe { slice(vr, nvr, &format!("{name}: vr")) }?;
+        let raw = unsafe { slice(value, nvr, &format!("{name}: value")) }?;
+        let values: Vec<Value> = raw.iter().map(|&x| convert(x)).collect();
+        inst.set(name, type_name, vrs, &values)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const f64) -> c_int {
+    unsafe { set_values(c, "fmi2SetReal", "Real", vr, nvr, value, Value::Real) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2Integer) -> c_int {
+    unsafe { set_values(c, "fmi2SetInteger", "Integer", vr, nvr, value, Value::Integer) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2Boolean) -> c_int {
+    unsafe { set_values(c, "fmi2SetBoolean", "Boolean", vr, nvr, value, |b| Value::Boolean(b != FMI2_FALSE)) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2String) -> c_int {
+    dispatch(c, "fmi2SetString", Function::Set, |inst| {
+        let vrs = unsafe { slice(vr, nvr, "fmi2SetString: vr") }?;
+        unsafe { slice(value, nvr, "fmi2SetString: value") }?;
+        // The model has no String variables: any value reference is unknown.
+        inst.set("fmi2SetString", "String", vrs, &[])?;
+        match vrs.first() {
+            Some(&v) => Err(error(format!("fmi2SetString: unknown value reference {v} (no String variable has it)"))),
+            None => Ok(Status::Ok),
+        }
+    })
+}
+
+// ---- FMU state -------------------------------------------------------------------------------
+
+/// The FMU state handle: the serialized bytes.
+type SavedState = Vec<u8>;
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> c_int {
+    dispatch(c, "fmi2GetFMUstate", Function::GetFmuState, |inst| {
+        if state.is_null() {
+            return Err(error("fmi2GetFMUstate: FMUstate is NULL"));
+        }
+        let bytes = inst.save();
+        // SAFETY: state points to a handle: NULL or one we returned before (reused, as allowed).
+        unsafe {
+            if (*state).is_null() {
+                *state = Box::into_raw(Box::new(bytes)) as Fmi2FmuState;
+            } else {
+                *(*state as *mut SavedState) = bytes;
+            }
+        }
+        Ok(Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> c_int {
+    dispatch(c, "fmi2SetFMUstate", Function::UseFmuState, |inst| {
+        if state.is_null() {
+            return Err(error("fmi2SetFMUstate: FMUstate is NULL"));
+        }
+        // SAFETY: a non-NULL state is one we returned.
+        let bytes = unsafe { &*(state as *const SavedState) };
+        inst.restore(bytes)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> c_int {
+    dispatch(c, "fmi2FreeFMUstate", Function::UseFmuState, |_| {
+        if state.is_null() {
+            return Err(error("fmi2FreeFMUstate: the pointer to the FMUstate is NULL"));
+        }
+        // SAFETY: *state is NULL (nothing to do) or a state we returned, freed once here.
+        unsafe {
+            if !(*state).is_null() {
+                drop(Box::from_raw(*state as *mut SavedState));
+                *state = std::ptr::null_mut();
+            }
+        }
+        Ok(Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> c_int {
+    dispatch(c, "fmi2SerializedFMUstateSize", Function::UseFmuState, |_| {
+        if state.is_null() || size.is_null() {
+            return Err(error("fmi2SerializedFMUstateSize: FMUstate or size is NULL"));
+        }
+        // SAFETY: checked non-NULL; state is one we returned.
+        unsafe { *size = (*(state as *const SavedState)).len() };
+        Ok(Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize) -> c_int {
+    dispatch(c, "fmi2SerializeFMUstate", Function::UseFmuState, |_| {
+        if state.is_null() {
+            return Err(error("fmi2SerializeFMUstate: FMUstate is NULL"));
+        }
+        // SAFETY: state is one we returned.
+        let saved = unsafe { &*(state as *const SavedState) };
+        if size < saved.len() {
+            return Err(error(format!("fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}", saved.len())));
+        }
+        let out = unsafe { slice_mut(bytes as *mut u8, saved.len(), "fmi2SerializeFMUstate: serializedState") }?;
+        out.copy_from_slice(saved);
+        Ok(Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> c_int {
+    dispatch(c, "fmi2DeSerializeFMUstate", Function::UseFmuState, |inst| {
+        if state.is_null() {
+            return Err(error("fmi2DeSerializeFMUstate: FMUstate is NULL"));
+        }
+        let data = unsafe { slice(bytes as *const u8, size, "fmi2DeSerializeFMUstate: serializedState") }?;
+        inst.check_saved_state(data)?;
+        // SAFETY: as in fmi2GetFMUstate.
+        unsafe {
+            if (*state).is_null() {
+                *state = Box::into_raw(Box::new(data.to_vec())) as Fmi2FmuState;
+            } else {
+                *(*state as *mut SavedState) = data.to_vec();
+            }
+        }
+        Ok(Status::Ok)
+    })
+}
+
+// ---- derivatives (not provided) --------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetDirectionalDerivative(
+    c: Fmi2Component,
+    _v_unknown: *const Fmi2ValueReference,
+    _n_unknown: usize,
+    _v_known: *const Fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const f64,
+    _dv_unknown: *mut f64,
+) -> c_int {
+    dispatch(c, "fmi2GetDirectionalDerivative", Function::GetDirectionalDerivative, |_| {
+        Err(error("fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative = false)"))
+    })
+}
+
+// ---- Co-Simulation ---------------------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    order: *const Fmi2Integer,
+    value: *const f64,
+) -> c_int {
+    dispatch(c, "fmi2SetRealInputDerivatives", Function::SetRealInputDerivatives, |inst| {
+        let vrs = unsafe { slice(vr, nvr, "fmi2SetRealInputDerivatives: vr") }?;
+        let orders = unsafe { slice(order, nvr, "fmi2SetRealInputDerivatives: order") }?;
+        let values = unsafe { slice(value, nvr, "fmi2SetRealInputDerivatives: value") }?;
+        inst.set_real_input_derivatives(vrs, orders, values)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetRealOutputDerivatives(
+    c: Fmi2Component,
+    _vr: *const Fmi2ValueReference,
+    _nvr: usize,
+    _order: *const Fmi2Integer,
+    _value: *mut f64,
+) -> c_int {
+    dispatch(c, "fmi2GetRealOutputDerivatives", Function::GetRealOutputDerivatives, |_| {
+        Err(error("fmi2GetRealOutputDerivatives: not provided (maxOutputDerivativeOrder = 0)"))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2DoStep(
+    c: Fmi2Component,
+    current_communication_point: f64,
+    communication_step_size: f64,
+    _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+) -> c_int {
+    dispatch(c, "fmi2DoStep", Function::DoStep, |inst| inst.do_step(current_communication_point, communication_step_size))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2CancelStep(c: Fmi2Component) -> c_int {
+    // Steps are synchronous: there is never a step in progress to cancel.
+    dispatch(c, "fmi2CancelStep", Function::CancelStep, |_| Ok(Status::Ok))
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, value: *mut c_int) -> c_int {
+    dispatch(c, "fmi2GetStatus", Function::GetStatus, |_| {
+        let _ = value;
+        Err(super::instance::Failure {
+            status: Status::Discard,
+            message: format!("fmi2GetStatus: status kind {kind} is not provided (steps are synchronous)"),
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value: *mut f64) -> c_int {
+    dispatch(c, "fmi2GetRealStatus", Function::GetStatus, |inst| {
+        let out = unsafe { slice_mut(value, 1, "fmi2GetRealStatus: value") }?;
+        out[0] = inst.real_status(kind)?;
+        Ok(Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: c_int, _value: *mut c_int) -> c_int {
+    dispatch(c, "fmi2GetIntegerStatus", Function::GetStatus, |_| {
+        Err(super::instance::Failure {
+            status: Status::Discard,
+            message: format!("fmi2GetIntegerStatus: status kind {kind} is not provided"),
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Boolean) -> c_int {
+    dispatch(c, "fmi2GetBooleanStatus", Function::GetStatus, |inst| {
+        let out = unsafe { slice_mut(value, 1, "fmi2GetBooleanStatus: value") }?;
+        out[0] = if inst.boolean_status(kind)? { FMI2_TRUE } else { FMI2_FALSE };
+        Ok(Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, _value: *mut Fmi2String) -> c_int {
+    dispatch(c, "fmi2GetStringStatus", Function::GetStatus, |_| {
+        Err(super::instance::Failure {
+            status: Status::Discard,
+            message: format!("fmi2GetStringStatus: status kind {kind} is not provided (steps are synchronous)"),
+        })
+    })
+}

@@ -1,0 +1,493 @@
+//! One FMU instance: the FMI 2.0 Co-Simulation state machine, argument checks, value-reference
+//! dispatch through the variable table, and the saved state. Knows nothing of the physics.
+
+use super::description::{Access, Causality, Description, Initial, ScalarVariable, Variability};
+use super::logging::Logger;
+use super::model::FmuModel;
+use super::saved_state::{self, Reader, Writer};
+use super::types::{Status, StatusKind};
+use crate::snapshot::{FieldVisitor, Snapshot};
+
+/// The states of FMI 2.0.5 §4.2.4 this FMU can be in (no asynchronous steps: never
+/// stepInProgress or stepCanceled).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+const MODES: [Mode; 7] = [
+    Mode::Instantiated,
+    Mode::InitializationMode,
+    Mode::StepComplete,
+    Mode::StepFailed,
+    Mode::Terminated,
+    Mode::Error,
+    Mode::Fatal,
+];
+
+/// The rows of the standard's allowed-calls table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Function {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    Get,
+    Set,
+    GetFmuState,
+    /// SetFMUstate, FreeFMUstate, SerializedFMUstateSize, SerializeFMUstate, DeSerializeFMUstate.
+    UseFmuState,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+}
+
+/// Whether `function` may be called in `mode` (FMI 2.0.5, Co-Simulation state table). Per-variable
+/// conditions of Get/Set are checked separately.
+pub fn allowed(function: Function, mode: Mode) -> bool {
+    use Function as F;
+    use Mode::*;
+    match function {
+        F::SetDebugLogging => mode != Fatal,
+        F::SetupExperiment | F::EnterInitializationMode => mode == Instantiated,
+        F::ExitInitializationMode => mode == InitializationMode,
+        F::Terminate => matches!(mode, StepComplete | StepFailed),
+        F::Reset | F::GetFmuState | F::UseFmuState => mode != Fatal,
+        F::Get | F::GetDirectionalDerivative => !matches!(mode, Instantiated | Fatal),
+        F::Set | F::SetRealInputDerivatives => matches!(mode, Instantiated | InitializationMode | StepComplete),
+        F::GetRealOutputDerivatives => matches!(mode, StepComplete | StepFailed | Terminated | Error),
+        F::DoStep => mode == StepComplete,
+        F::CancelStep => false,
+        F::GetStatus => matches!(mode, StepComplete | StepFailed | Terminated),
+    }
+}
+
+/// A call that did not succeed: the status to return and the message to log.
+#[derive(Debug)]
+pub struct Failure {
+    pub status: Status,
+    pub message: String,
+}
+
+pub type Outcome = Result<Status, Failure>;
+
+pub fn error(message: impl Into<String>) -> Failure {
+    Failure { status: Status::Error, message: message.into() }
+}
+
+fn discard(message: impl Into<String>) -> Failure {
+    Failure { status: Status::Discard, message: message.into() }
+}
+
+/// fmi2SetupExperiment's arguments.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Experiment {
+    done: bool,
+    start_time: f64,
+    tolerance: Option<f64>,
+    stop_time: Option<f64>,
+}
+
+/// A value for a Set call, of one of the FMI base types.
+#[derive(Clone, Copy, Debug)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+#[derive(Clone)]
+struct Core<M> {
+    mode: Mode,
+    model: M,
+    experiment: Experiment,
+    time: f64,
+    last_successful_time: f64,
+    terminated: bool,
+    /// Initialization Mode: parameters changed since the initial state was last built.
+    stale_initial_state: bool,
+}
+
+pub struct Instance<M: FmuModel> {
+    pub logger: Logger,
+    guid: String,
+    core: Core<M>,
+}
+
+fn mode_name(mode: Mode) -> &'static str {
+    match mode {
+        Mode::Instantiated => "Instantiated",
+        Mode::InitializationMode => "Initialization Mode",
+        Mode::StepComplete => "stepComplete",
+        Mode::StepFailed => "stepFailed",
+        Mode::Terminated => "terminated",
+        Mode::Error => "error",
+        Mode::Fatal => "fatal",
+    }
+}
+
+/// Two communication times agree to a relative 1e-9 of their size and the step.
+fn same_time(a: f64, b: f64, step: f64) -> bool {
+    (a - b).abs() <= 1e-9 * (a.abs().max(b.abs()) + step.abs())
+}
+
+impl<M: FmuModel> Instance<M> {
+    pub fn new(model: M, guid: String, logger: Logger) -> Self {
+        Instance {
+            logger,
+            guid,
+            core: Core {
+                mode: Mode::Instantiated,
+                model,
+                experiment: Experiment::default(),
+                time: 0.0,
+                last_successful_time: 0.0,
+                terminated: false,
+                stale_initial_state: true,
+            },
+        }
+    }
+
+    pub fn mode(&self) -> Mode {
+        self.core.mode
+    }
+
+    pub fn model(&self) -> &M {
+        &self.core.model
+    }
+
+    fn description() -> &'static Description<M> {
+        M::description()
+    }
+
+    /// Runs one FMI function: state check, body, logging and state transitions on failure.
+    pub fn call(&mut self, name: &str, function: Function, body: impl FnOnce(&mut Self) -> Outcome) -> Status {
+        if !allowed(function, self.core.mode) {
+            let mode = self.core.mode;
+            self.fail(error(format!("{name}: illegal call sequence: not allowed in state {}", mode_name(mode))));
+            return Status::Error;
+        }
+        match body(self) {
+            Ok(status) => status,
+            Err(failure) => {
+                let status = failure.status;
+                self.fail(failure);
+                status
+            }
+        }
+    }
+
+    /// Logs a failure and enters the state the standard prescribes for its status.
+    pub fn fail(&mut self, failure: Failure) {
+        self.logger.log(failure.status, &failure.message);
+        match failure.status {
+            Status::Error if self.core.mode != Mode::Fatal => self.core.mode = Mode::Error,
+            Status::Fatal => self.core.mode = Mode::Fatal,
+            _ => {}
+        }
+    }
+
+    pub fn log_event(&self, message: &str) {
+        self.logger.log(Status::Ok, message);
+    }
+
+    // ---- life cycle -------------------------------------------------------------------------
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> Outcome {
+        if !start_time.is_finite() {
+            return Err(error(format!("fmi2SetupExperiment: startTime = {start_time} is not finite")));
+        }
+        if let Some(tol) = tolerance {
+            if !(tol > 0.0 && tol < 1.0) {
+                return Err(error(format!("fmi2SetupExperiment: tolerance = {tol} must be in (0, 1)")));
+            }
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return Err(error(format!("fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start_time}")));
+            }
+        }
+        self.core.experiment = Experiment { done: true, start_time, tolerance, stop_time };
+        self.core.time = start_time;
+        Ok(Status::Ok)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Outcome {
+        if !self.core.experiment.done {
+            return Err(error("fmi2EnterInitializationMode: illegal call sequence: fmi2SetupExperiment must be called first"));
+        }
+        self.core.mode = Mode::InitializationMode;
+        self.core.stale_initial_state = true;
+        Ok(Status::Ok)
+    }
+
+    /// Builds the initial state from the parameters set so far, if they changed.
+    fn refresh_initial_state(&mut self, caller: &str) -> Result<(), Failure> {
+        if self.core.mode == Mode::InitializationMode && self.core.stale_initial_state {
+            let e = self.core.experiment;
+            self.core.model.initialize(e.start_time, e.tolerance).map_err(|m| error(format!("{caller}: {m}")))?;
+            self.core.stale_initial_state = false;
+        }
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Outcome {
+        self.core.stale_initial_state = true;
+        self.refresh_initial_state("fmi2ExitInitializationMode")?;
+        self.core.mode = Mode::StepComplete;
+        self.core.time = self.core.experiment.start_time;
+        self.core.last_successful_time = self.core.time;
+        self.log_event(&format!("initialized at t = {} s", self.core.time));
+        Ok(Status::Ok)
+    }
+
+    pub fn terminate(&mut self) -> Outcome {
+        self.core.mode = Mode::Terminated;
+        Ok(Status::Ok)
+    }
+
+    pub fn reset(&mut self) -> Outcome {
+        self.core.model.reset();
+        self.core.experiment = Experiment::default();
+        self.core.time = 0.0;
+        self.core.last_successful_time = 0.0;
+        self.core.terminated = false;
+        self.core.stale_initial_state = true;
+        self.core.mode = Mode::Instantiated;
+        self.log_event("reset to the start values");
+        Ok(Status::Ok)
+    }
+
+    // ---- values -----------------------------------------------------------------------------
+
+    fn lookup(&self, caller: &str, vr: u32, type_name: &str) -> Result<&'static ScalarVariable<M>, Failure> {
+        let d = Self::description();
+        d.variable(vr, type_name).ok_or_else(|| match d.any_variable(vr) {
+            Some(v) => error(format!("{caller}: value reference {vr} is the {} '{}', not a {type_name}", v.type_name(), v.name)),
+            None => error(format!("{caller}: unknown value reference {vr} (no {type_name} variable has it)")),
+        })
+    }
+
+    /// Reads variables of one type into `out`: `read` picks the value from the variable.
+    pub fn get<T>(
+        &mut self,
+        caller: &str,
+        type_name: &str,
+        vrs: &[u32],
+        out: &mut [T],
+        read: impl Fn(&Access<M>, &M) -> Option<T>,
+    ) -> Outcome {
+        let needs_outputs = vrs
+            .iter()
+            .any(|&vr| Self::description().any_variable(vr).is_some_and(|v| v.causality == Causality::Output));
+        if needs_outputs {
+            self.refresh_initial_state(caller)?;
+        }
+        for (slot, &vr) in out.iter_mut().zip(vrs) {
+            let var = self.lookup(caller, vr, type_name)?;
+            *slot = read(&var.access, &self.core.model).expect("lookup matched the type");
+        }
+        Ok(Status::Ok)
+    }
+
+    /// Whether the standard lets the variable be set in the current state (conditions 1, 3, 6).
+    fn settable_now(&self, v: &ScalarVariable<M>) -> Result<(), String> {
+        let input = v.causality == Causality::Input;
+        let exact = v.initial == Some(Initial::Exact);
+        let ok = match self.core.mode {
+            Mode::Instantiated => v.variability != Variability::Constant && (input || exact || v.initial == Some(Initial::Approx)),
+            Mode::InitializationMode => input || exact,
+            Mode::StepComplete => input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable),
+            _ => false,
+        };
+        if ok {
+            Ok(())
+        } else if matches!(v.causality, Causality::Output | Causality::Independent | Causality::Local) {
+            Err(format!("'{}' is {} and cannot be set", v.name, match v.causality {
+                Causality::Output => "an output",
+                Causality::Independent => "the independent variable",
+                _ => "a local variable",
+            }))
+        } else {
+            Err(format!("'{}' is a {:?} parameter and cannot be set in state {}", v.name, v.variability, mode_name(self.core.mode)).replace("Fixed", "fixed"))
+        }
+    }
+
+    /// Sets variables of one type; all values are checked before any is applied, so a rejected
+    /// call changes nothing.
+    pub fn set(&mut self, caller: &str, type_name: &str, vrs: &[u32], values: &[Value]) -> Outcome {
+        let mut checked = Vec::with_capacity(vrs.len());
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let var = self.lookup(caller, vr, type_name)?;
+            self.settable_now(var).map_err(|m| error(format!("{caller}: {m}")))?;
+            check_value(var, value).map_err(|m| discard(format!("{caller}: {m}; the value was not applied")))?;
+            checked.push((var, value));
+        }
+        for (var, value) in checked {
+            match (&var.access, value) {
+                (Access::Real { set: Some(set), .. }, Value::Real(x)) => set(&mut self.core.model, x),
+                (Access::Integer { set: Some(set), .. }, Value::Integer(x)) => set(&mut self.core.model, x),
+                (Access::Boolean { set: Some(set), .. }, Value::Boolean(x)) => set(&mut self.core.model, x),
+                _ => return Err(error(format!("{caller}: '{}' has no setter", var.name))),
+            }
+        }
+        if self.core.mode == Mode::InitializationMode {
+            self.core.stale_initial_state = true;
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Outcome {
+        const NAME: &str = "fmi2SetRealInputDerivatives";
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let var = self.lookup(NAME, vr, "Real")?;
+            if var.causality != Causality::Input {
+                return Err(error(format!("{NAME}: '{}' is not an input", var.name)));
+            }
+            if order != 1 {
+                return Err(error(format!("{NAME}: order {order} for '{}': only first-order input derivatives are supported", var.name)));
+            }
+            if !value.is_finite() {
+                return Err(discard(format!("{NAME}: derivative of '{}' is {value}; it was not applied", var.name)));
+            }
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.core.model.set_input_derivative(vr, value).map_err(|m| error(format!("{NAME}: {m}")))?;
+        }
+        Ok(Status::Ok)
+    }
+
+    // ---- stepping ---------------------------------------------------------------------------
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
+        const NAME: &str = "fmi2DoStep";
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(error(format!("{NAME}: communicationStepSize = {h} must be positive and finite")));
+        }
+        if !t.is_finite() || !same_time(t, self.core.time, h) {
+            return Err(error(format!(
+                "{NAME}: currentCommunicationPoint = {t} s does not match the FMU's time {} s",
+                self.core.time
+            )));
+        }
+        let t_end = t + h;
+        if let Some(stop) = self.core.experiment.stop_time {
+            if t_end > stop && !same_time(t_end, stop, h) {
+                return Err(error(format!("{NAME}: step to {t_end} s goes past stopTime = {stop} s")));
+            }
+        }
+        match self.core.model.step(t_end) {
+            Ok(()) => {
+                self.core.time = t_end;
+                self.core.last_successful_time = t_end;
+                Ok(Status::Ok)
+            }
+            Err(refused) => {
+                self.core.time = refused.time;
+                self.core.last_successful_time = refused.time;
+                self.core.terminated = true;
+                self.core.mode = Mode::StepFailed;
+                Err(discard(format!("{NAME}: step from {t} s to {t_end} s stopped at {} s: {}", refused.time, refused.message)))
+            }
+        }
+    }
+
+    pub fn real_status(&self, kind: i32) -> Result<f64, Failure> {
+        match StatusKind::from_c(kind) {
+            Some(StatusKind::LastSuccessfulTime) => Ok(self.core.last_successful_time),
+            _ => Err(discard(format!("fmi2GetRealStatus: status kind {kind} is not provided (only fmi2LastSuccessfulTime)"))),
+        }
+    }
+
+    pub fn boolean_status(&self, kind: i32) -> Result<bool, Failure> {
+        match StatusKind::from_c(kind) {
+            Some(StatusKind::Terminated) => Ok(self.core.terminated),
+            _ => Err(discard(format!("fmi2GetBooleanStatus: status kind {kind} is not provided (only fmi2Terminated)"))),
+        }
+    }
+
+    // ---- saved state ------------------------------------------------------------------------
+
+    /// The whole instance state, serialized (the form fmi2GetFMUstate keeps as well).
+    pub fn save(&mut self) -> Vec<u8> {
+        let mut w = Writer::default();
+        self.core.visit(&mut w);
+        saved_state::encode(&self.guid, &w.payload)
+    }
+
+    /// The instance state a serialized state describes, fully checked, without applying it.
+    fn decode(&self, caller: &str, bytes: &[u8]) -> Result<Core<M>, Failure> {
+        let payload = saved_state::decode(bytes, &self.guid).map_err(|m| error(format!("{caller}: {m}")))?;
+        let mut candidate = self.core.clone();
+        let mut r = Reader::new(payload);
+        candidate.visit(&mut r);
+        r.finish().map_err(|m| error(format!("{caller}: {m}")))?;
+        Ok(candidate)
+    }
+
+    /// Restores a saved state; on any problem nothing changes.
+    pub fn restore(&mut self, bytes: &[u8]) -> Outcome {
+        self.core = self.decode("fmi2SetFMUstate", bytes)?;
+        self.log_event(&format!("state restored at t = {} s", self.core.time));
+        Ok(Status::Ok)
+    }
+
+    /// Checks bytes a master hands to fmi2DeSerializeFMUstate.
+    pub fn check_saved_state(&self, bytes: &[u8]) -> Result<(), Failure> {
+        self.decode("fmi2DeSerializeFMUstate", bytes).map(|_| ())
+    }
+}
+
+/// Range and finiteness checks of one value against the table.
+fn check_value<M>(var: &ScalarVariable<M>, value: Value) -> Result<(), String> {
+    let x = match value {
+        Value::Real(x) => x,
+        Value::Integer(i) => i as f64,
+        Value::Boolean(_) => return Ok(()),
+    };
+    if !x.is_finite() {
+        return Err(format!("'{}' = {x} is not a finite number", var.name));
+    }
+    if var.min.is_some_and(|min| x < min) || var.max.is_some_and(|max| x > max) {
+        let range = |b: Option<f64>| b.map_or("unbounded".to_string(), |b| b.to_string());
+        return Err(format!("'{}' = {x} is outside its range [{}, {}]", var.name, range(var.min), range(var.max)));
+    }
+    Ok(())
+}
+
+impl<M: FmuModel> Snapshot for Core<M> {
+    fn visit(&mut self, v: &mut dyn FieldVisitor) {
+        let mut mode = MODES.iter().position(|&m| m == self.mode).unwrap_or(0) as i32;
+        v.integer(&mut mode);
+        self.mode = MODES.get(mode as usize).copied().unwrap_or(Mode::Error);
+        let e = &mut self.experiment;
+        v.boolean(&mut e.done);
+        v.real(&mut e.start_time);
+        visit_option(v, &mut e.tolerance);
+        visit_option(v, &mut e.stop_time);
+        v.real(&mut self.time);
+        v.real(&mut self.last_successful_time);
+        v.boolean(&mut self.terminated);
+        v.boolean(&mut self.stale_initial_state);
+        self.model.visit(v);
+    }
+}
+
+fn visit_option(v: &mut dyn FieldVisitor, x: &mut Option<f64>) {
+    let mut present = x.is_some();
+    let mut value = x.unwrap_or(0.0);
+    v.boolean(&mut present);
+    v.real(&mut value);
+    *x = present.then_some(value);
+}

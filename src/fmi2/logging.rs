@@ -1,0 +1,150 @@
+//! Logging through the importer's callback, filtered by log category (fmi2SetDebugLogging).
+//!
+//! Messages go out as `logger(env, name, status, category, "%s", message)`: importers format
+//! the message printf-style, so a `%` in our text must never reach them as a format string.
+
+use std::ffi::{c_char, CString};
+
+use super::types::{CallbackLogger, Fmi2ComponentEnvironment, Status};
+
+/// The categories declared in the modelDescription, with their descriptions.
+pub const CATEGORIES: [(&str, &str); 6] = [
+    ("logEvents", "Life-cycle events: instantiation, initialization, reset, state save and restore"),
+    ("logStatusWarning", "Messages returned with fmi2Warning"),
+    ("logStatusDiscard", "Messages returned with fmi2Discard: a step the physics could not complete, a rejected value"),
+    ("logStatusError", "Messages returned with fmi2Error: illegal calls and arguments, invalid parameters"),
+    ("logStatusFatal", "Messages returned with fmi2Fatal: internal errors"),
+    ("logAll", "All of the above"),
+];
+const LOG_ALL: usize = CATEGORIES.len() - 1;
+
+/// Longest message sent, bytes: importers' buffers (fmpy: 2048) must hold it with the NUL.
+const MAX_MESSAGE: usize = 2000;
+
+pub struct Logger {
+    callback: Option<CallbackLogger>,
+    environment: Fmi2ComponentEnvironment,
+    instance_name: CString,
+    enabled: [bool; CATEGORIES.len()],
+}
+
+/// The category a message of this status belongs to; OK messages are events.
+fn category_of(status: Status) -> usize {
+    match status {
+        Status::Ok | Status::Pending => 0,
+        Status::Warning => 1,
+        Status::Discard => 2,
+        Status::Error => 3,
+        Status::Fatal => 4,
+    }
+}
+
+impl Logger {
+    pub fn new(
+        callback: Option<CallbackLogger>,
+        environment: Fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            callback,
+            environment,
+            instance_name: to_c_string(instance_name),
+            enabled: [logging_on; CATEGORIES.len()],
+        }
+    }
+
+    /// fmi2SetDebugLogging: with no categories `on` applies to all; with categories, `on` enables
+    /// exactly those (all others off) and `off` disables those. Unknown names are returned.
+    pub fn configure(&mut self, on: bool, categories: &[&str]) -> Vec<String> {
+        if categories.is_empty() {
+            self.enabled = [on; CATEGORIES.len()];
+            return Vec::new();
+        }
+        let mut unknown = Vec::new();
+        let mut chosen = [false; CATEGORIES.len()];
+        for name in categories {
+            match CATEGORIES.iter().position(|(c, _)| c == name) {
+                Some(i) => chosen[i] = true,
+                None => unknown.push(name.to_string()),
+            }
+        }
+        for (i, enabled) in self.enabled.iter_mut().enumerate() {
+            if on {
+                *enabled = chosen[i];
+            } else if chosen[i] {
+                *enabled = false;
+            }
+        }
+        unknown
+    }
+
+    pub fn is_enabled(&self, status: Status) -> bool {
+        self.enabled[category_of(status)] || self.enabled[LOG_ALL]
+    }
+
+    pub fn log(&self, status: Status, message: &str) {
+        let Some(callback) = self.callback else { return };
+        if !self.is_enabled(status) {
+            return;
+        }
+        let category = to_c_string(CATEGORIES[category_of(status)].0);
+        let text = to_c_string(truncate(message, MAX_MESSAGE));
+        // SAFETY: the importer gave us this callback for this environment; all strings are
+        // NUL-terminated and outlive the call, and "%s" consumes exactly the one argument passed.
+        unsafe {
+            callback(
+                self.environment,
+                self.instance_name.as_ptr(),
+                status as i32,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                text.as_ptr() as *const c_char,
+            );
+        }
+    }
+}
+
+/// A C string of `s` with interior NULs removed (they would cut the message short).
+fn to_c_string(s: &str) -> CString {
+    CString::new(s.replace('\0', "")).unwrap_or_default()
+}
+
+/// At most `max` bytes of `s`, cut at a character boundary.
+fn truncate(s: &str, max: usize) -> &str {
+    if s.len() <= max {
+        return s;
+    }
+    let mut end = max;
+    while !s.is_char_boundary(end) {
+        end -= 1;
+    }
+    &s[..end]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn truncates_at_character_boundaries() {
+        let s = "ä".repeat(1500);
+        let t = truncate(&s, MAX_MESSAGE);
+        assert!(t.len() <= MAX_MESSAGE && t.len() % 2 == 0);
+        assert_eq!(truncate("abc", 10), "abc");
+    }
+
+    #[test]
+    fn category_selection_filters() {
+        let mut l = Logger::new(None, std::ptr::null_mut(), "x", true);
+        assert!(l.is_enabled(Status::Ok) && l.is_enabled(Status::Error));
+        assert!(l.configure(true, &["logStatusError", "nonsense"]) == vec!["nonsense".to_string()]);
+        assert!(!l.is_enabled(Status::Ok) && l.is_enabled(Status::Error));
+        l.configure(false, &["logStatusError"]);
+        assert!(!l.is_enabled(Status::Error));
+        l.configure(true, &["logAll"]);
+        assert!(l.is_enabled(Status::Ok) && l.is_enabled(Status::Fatal));
+        l.configure(false, &[]);
+        assert!(!l.is_enabled(Status::Fatal));
+    }
+}

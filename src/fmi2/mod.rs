@@ -1,0 +1,12 @@
+//! The FMI 2.0 Co-Simulation layer: C types, exports, instance state machine, logging, saved
+//! state, resource URI, and the modelDescription generated from a model's variable table. It
+//! knows nothing of the physics: a model plugs in through [`model::FmuModel`].
+
+pub mod description;
+pub mod exports;
+pub mod instance;
+pub mod logging;
+pub mod model;
+pub mod resource_uri;
+pub mod saved_state;
+pub mod types;

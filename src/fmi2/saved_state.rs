@@ -1,0 +1,175 @@
+//! The serialized FMU state: versioned and self-checking.
+//!
+//! Layout (little endian): magic "HNFMUST\0" | format version u32 | GUID length u32 | GUID |
+//! payload length u64 | payload | FNV-1a-64 checksum u64 of everything before it. The payload is
+//! the fields a [`Snapshot`] visits, in visiting order, 8 bytes each.
+
+use crate::snapshot::FieldVisitor;
+
+use super::description::fnv1a64;
+
+const MAGIC: &[u8; 8] = b"HNFMUST\0";
+pub const FORMAT_VERSION: u32 = 1;
+const CHECKSUM_BASIS: u64 = 0xcbf2_9ce4_8422_2325;
+
+/// Collects visited fields as bytes.
+#[derive(Default)]
+pub struct Writer {
+    pub payload: Vec<u8>,
+}
+
+impl FieldVisitor for Writer {
+    fn real(&mut self, value: &mut f64) {
+        self.payload.extend_from_slice(&value.to_le_bytes());
+    }
+    fn integer(&mut self, value: &mut i32) {
+        self.payload.extend_from_slice(&(*value as i64).to_le_bytes());
+    }
+    fn boolean(&mut self, value: &mut bool) {
+        self.payload.extend_from_slice(&(*value as i64).to_le_bytes());
+    }
+}
+
+/// Sets visited fields from bytes; a payload of the wrong size or a bad value is remembered as
+/// an error (the caller visits a copy and discards it then).
+pub struct Reader<'a> {
+    payload: &'a [u8],
+    pub error: Option<String>,
+}
+
+impl<'a> Reader<'a> {
+    pub fn new(payload: &'a [u8]) -> Self {
+        Reader { payload, error: None }
+    }
+
+    fn take(&mut self) -> Option<[u8; 8]> {
+        if self.payload.len() < 8 {
+            self.error.get_or_insert_with(|| "the saved state is shorter than this FMU's state".into());
+            return None;
+        }
+        let (head, rest) = self.payload.split_at(8);
+        self.payload = rest;
+        head.try_into().ok()
+    }
+
+    /// Whole payload consumed and nothing wrong.
+    pub fn finish(self) -> Result<(), String> {
+        match self.error {
+            Some(e) => Err(e),
+            None if !self.payload.is_empty() => Err("the saved state is longer than this FMU's state".into()),
+            None => Ok(()),
+        }
+    }
+}
+
+impl FieldVisitor for Reader<'_> {
+    fn real(&mut self, value: &mut f64) {
+        if let Some(b) = self.take() {
+            *value = f64::from_le_bytes(b);
+        }
+    }
+    fn integer(&mut self, value: &mut i32) {
+        if let Some(b) = self.take() {
+            match i32::try_from(i64::from_le_bytes(b)) {
+                Ok(v) => *value = v,
+                Err(_) => {
+                    self.error.get_or_insert_with(|| "the saved state holds an out-of-range integer".into());
+                }
+            }
+        }
+    }
+    fn boolean(&mut self, value: &mut bool) {
+        if let Some(b) = self.take() {
+            match i64::from_le_bytes(b) {
+                0 => *value = false,
+                1 => *value = true,
+                _ => {
+                    self.error.get_or_insert_with(|| "the saved state holds an invalid boolean".into());
+                }
+            }
+        }
+    }
+}
+
+/// Wraps a payload with header and checksum.
+pub fn encode(guid: &str, payload: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(32 + guid.len() + payload.len());
+    out.extend_from_slice(MAGIC);
+    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
+    out.extend_from_slice(guid.as_bytes());
+    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    out.extend_from_slice(payload);
+    let sum = fnv1a64(&out, CHECKSUM_BASIS);
+    out.extend_from_slice(&sum.to_le_bytes());
+    out
+}
+
+/// Checks header, GUID, length and checksum; returns the payload.
+pub fn decode<'a>(bytes: &'a [u8], guid: &str) -> Result<&'a [u8], String> {
+    let fail = |why: &str| Err(format!("not a valid saved state of this FMU: {why}"));
+    if bytes.len() < MAGIC.len() + 4 + 4 + 8 + 8 {
+        return fail(&format!("only {} bytes", bytes.len()));
+    }
+    if &bytes[..8] != MAGIC {
+        return fail("wrong magic number");
+    }
+    let u32_at = |i: usize| u32::from_le_bytes(bytes[i..i + 4].try_into().unwrap());
+    let version = u32_at(8);
+    if version != FORMAT_VERSION {
+        return fail(&format!("format version {version}, this FMU reads version {FORMAT_VERSION}"));
+    }
+    let guid_len = u32_at(12) as usize;
+    let guid_end = 16usize.checked_add(guid_len).filter(|&e| e + 16 <= bytes.len());
+    let Some(guid_end) = guid_end else { return fail("truncated") };
+    if &bytes[16..guid_end] != guid.as_bytes() {
+        return fail("it was saved by an FMU with another GUID");
+    }
+    let payload_len = u64::from_le_bytes(bytes[guid_end..guid_end + 8].try_into().unwrap());
+    let payload_start = guid_end + 8;
+    let expected_total = usize::try_from(payload_len).ok().and_then(|n| payload_start.checked_add(n)).and_then(|n| n.checked_add(8));
+    if expected_total != Some(bytes.len()) {
+        return fail(&format!("length mismatch ({} bytes)", bytes.len()));
+    }
+    let payload_end = bytes.len() - 8;
+    let stored = u64::from_le_bytes(bytes[payload_end..].try_into().unwrap());
+    if fnv1a64(&bytes[..payload_end], CHECKSUM_BASIS) != stored {
+        return fail("checksum mismatch (corrupt bytes)");
+    }
+    Ok(&bytes[payload_start..payload_end])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trips_and_rejects_every_single_corruption() {
+        let payload: Vec<u8> = (0..80u8).collect();
+        let bytes = encode("{guid}", &payload);
+        assert_eq!(decode(&bytes, "{guid}").unwrap(), &payload[..]);
+        assert!(decode(&bytes, "{other}").unwrap_err().contains("GUID"));
+        for i in 0..bytes.len() {
+            let mut bad = bytes.clone();
+            bad[i] ^= 0x40;
+            assert!(decode(&bad, "{guid}").is_err(), "flip at byte {i} accepted");
+        }
+        for n in 0..bytes.len() {
+            assert!(decode(&bytes[..n], "{guid}").is_err(), "truncation to {n} accepted");
+        }
+    }
+
+    #[test]
+    fn reader_reports_size_mismatch() {
+        let mut w = Writer::default();
+        let (mut a, mut b) = (1.5, true);
+        w.real(&mut a);
+        w.boolean(&mut b);
+        let mut r = Reader::new(&w.payload[..12]);
+        let (mut x, mut y) = (0.0, false);
+        r.real(&mut x);
+        r.boolean(&mut y);
+        assert_eq!(x, 1.5);
+        assert!(r.finish().is_err());
+    }
+}

@@ -1,0 +1,263 @@
+//! The variable table: the single source of truth for every interface variable's value
+//! reference, type, causality, variability, unit, range and description. The binary dispatches
+//! value references through it and modelDescription.xml is generated from it; start values are
+//! read from the model at its defaults.
+
+use crate::fmi2::description::{
+    Access, Causality, DefaultExperiment, Description, Initial, ModelInfo, ScalarVariable, TypeDefinition,
+    UnitDefinition, Variability,
+};
+use crate::head_neck_fmu::HeadNeckFmu;
+use crate::model::T1Input;
+
+pub const MODEL_IDENTIFIER: &str = "HeadNeck";
+
+pub static INFO: ModelInfo = ModelInfo {
+    model_name: "HeadNeck",
+    model_identifier: MODEL_IDENTIFIER,
+    description: "Head-neck model for rear-impact (whiplash) simulation after Himmetoglu et al. 2007 (Proc. IMechE Part D 221): head, seven cervical vertebrae and T1 as a planar chain with non-linear joint stiffness and time-varying muscle damping, driven by T1 accelerations",
+    author: "headneck project",
+    version: env!("CARGO_PKG_VERSION"),
+    copyright: "headneck project contributors",
+    license: "MIT",
+    generation_date: "2026-12-14T00:00:00Z",
+    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.3, tolerance: 1e-6, step_size: 1e-3 },
+    can_interpolate_inputs: true,
+};
+
+const G_DISPLAY: f64 = 1.0 / 9.80665;
+
+pub static UNITS: [UnitDefinition; 11] = [
+    UnitDefinition { name: "rad", exponents: [0, 0, 0, 0, 0, 0, 0, 1], display_units: &[("deg", 57.29577951308232)] },
+    UnitDefinition { name: "rad/s", exponents: [0, 0, -1, 0, 0, 0, 0, 1], display_units: &[("deg/s", 57.29577951308232)] },
+    UnitDefinition { name: "rad/s2", exponents: [0, 0, -2, 0, 0, 0, 0, 1], display_units: &[("deg/s2", 57.29577951308232)] },
+    UnitDefinition { name: "m", exponents: [0, 1, 0, 0, 0, 0, 0, 0], display_units: &[("mm", 1000.0)] },
+    UnitDefinition { name: "m/s2", exponents: [0, 1, -2, 0, 0, 0, 0, 0], display_units: &[("g", G_DISPLAY)] },
+    UnitDefinition { name: "m2/s2", exponents: [0, 2, -2, 0, 0, 0, 0, 0], display_units: &[] },
+    UnitDefinition { name: "s", exponents: [0, 0, 1, 0, 0, 0, 0, 0], display_units: &[("ms", 1000.0)] },
+    UnitDefinition { name: "N", exponents: [1, 1, -2, 0, 0, 0, 0, 0], display_units: &[] },
+    UnitDefinition { name: "N.m", exponents: [1, 2, -2, 0, 0, 0, 0, 0], display_units: &[] },
+    UnitDefinition { name: "N.m.s/rad", exponents: [1, 2, -1, 0, 0, 0, 0, -1], display_units: &[] },
+    UnitDefinition { name: "1/rad", exponents: [0, 0, 0, 0, 0, 0, 0, -1], display_units: &[] },
+];
+
+pub static TYPES: [TypeDefinition; 11] = [
+    TypeDefinition { name: "Angle", quantity: "Angle", unit: "rad", display_unit: Some("deg") },
+    TypeDefinition { name: "AngularVelocity", quantity: "AngularVelocity", unit: "rad/s", display_unit: Some("deg/s") },
+    TypeDefinition { name: "AngularAcceleration", quantity: "AngularAcceleration", unit: "rad/s2", display_unit: Some("deg/s2") },
+    TypeDefinition { name: "Length", quantity: "Length", unit: "m", display_unit: Some("mm") },
+    TypeDefinition { name: "Acceleration", quantity: "Acceleration", unit: "m/s2", display_unit: Some("g") },
+    TypeDefinition { name: "NeckInjuryCriterion", quantity: "NeckInjuryCriterion", unit: "m2/s2", display_unit: None },
+    TypeDefinition { name: "Time", quantity: "Time", unit: "s", display_unit: Some("ms") },
+    TypeDefinition { name: "Force", quantity: "Force", unit: "N", display_unit: None },
+    TypeDefinition { name: "Torque", quantity: "Torque", unit: "N.m", display_unit: None },
+    TypeDefinition { name: "RotationalDamping", quantity: "RotationalDampingConstant", unit: "N.m.s/rad", display_unit: None },
+    TypeDefinition { name: "InverseAngle", quantity: "InverseAngle", unit: "1/rad", display_unit: None },
+];
+
+pub static DESCRIPTION: Description<HeadNeckFmu> =
+    Description { info: &INFO, units: &UNITS, types: &TYPES, variables: &VARIABLES };
+
+/// A Real the user sets before initialization (fixed parameter, initial exact).
+const fn parameter(
+    name: &'static str,
+    vr: u32,
+    declared_type: Option<&'static str>,
+    min: f64,
+    max: f64,
+    description: &'static str,
+    get: fn(&HeadNeckFmu) -> f64,
+    set: fn(&mut HeadNeckFmu, f64),
+) -> ScalarVariable<HeadNeckFmu> {
+    ScalarVariable {
+        name,
+        value_reference: vr,
+        description,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        declared_type,
+        min: Some(min),
+        max: Some(max),
+        access: Access::Real { get, set: Some(set) },
+    }
+}
+
+const fn flag(
+    name: &'static str,
+    vr: u32,
+    description: &'static str,
+    get: fn(&HeadNeckFmu) -> bool,
+    set: fn(&mut HeadNeckFmu, bool),
+) -> ScalarVariable<HeadNeckFmu> {
+    ScalarVariable {
+        name,
+        value_reference: vr,
+        description,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        declared_type: None,
+        min: None,
+        max: None,
+        access: Access::Boolean { get, set: Some(set) },
+    }
+}
+
+const fn input(name: &'static str, vr: u32, declared_type: &'static str, description: &'static str, index: usize) -> ScalarVariable<HeadNeckFmu> {
+    // One getter/setter pair per input index; the table rows only choose the index.
+    const fn access(index: usize) -> Access<HeadNeckFmu> {
+        match index {
+            T1Input::AX => Access::Real { get: |m| m.sim.input().value[T1Input::AX], set: Some(|m, v| m.sim.set_input(T1Input::AX, v)) },
+            T1Input::AZ => Access::Real { get: |m| m.sim.input().value[T1Input::AZ], set: Some(|m, v| m.sim.set_input(T1Input::AZ, v)) },
+            _ => Access::Real { get: |m| m.sim.input().value[T1Input::ALPHA], set: Some(|m, v| m.sim.set_input(T1Input::ALPHA, v)) },
+        }
+    }
+    ScalarVariable {
+        name,
+        value_reference: vr,
+        description,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: None,
+        declared_type: Some(declared_type),
+        min: None,
+        max: None,
+        access: access(index),
+    }
+}
+
+const fn output(name: &'static str, vr: u32, declared_type: Option<&'static str>, description: &'static str, get: fn(&HeadNeckFmu) -> f64) -> ScalarVariable<HeadNeckFmu> {
+    ScalarVariable {
+        name,
+        value_reference: vr,
+        description,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        initial: Some(Initial::Calculated),
+        declared_type,
+        min: None,
+        max: None,
+        access: Access::Real { get, set: None },
+    }
+}
+
+/// `joint[n].angle` and `joint[n].torque` rows for n = 1 … 8.
+macro_rules! joint_outputs {
+    ($($n:literal => $name:literal),*) => {
+        [$(
+            output(concat!("joint[", $n, "].angle"), 300 + $n, Some("Angle"),
+                concat!("Rotation of the upper body relative to the lower body at joint ", $n, " (", $name, "), extension +; 0 in the initial posture"),
+                |m| m.sim.outputs().joint_angle[$n - 1]),
+            output(concat!("joint[", $n, "].torque"), 320 + $n, Some("Torque"),
+                concat!("Total joint torque on the upper body at joint ", $n, " (", $name, "): spring + damper + gravity preload, extension +"),
+                |m| m.sim.outputs().joint_torque[$n - 1]),
+        )*]
+    };
+}
+
+const JOINTS: [ScalarVariable<HeadNeckFmu>; 16] = joint_outputs!(
+    1 => "C1/C0, the occipital condyles", 2 => "C2/C1", 3 => "C3/C2", 4 => "C4/C3",
+    5 => "C5/C4", 6 => "C6/C5", 7 => "C7/C6", 8 => "T1/C7"
+);
+
+pub static VARIABLES: [ScalarVariable<HeadNeckFmu>; 66] = [
+    ScalarVariable {
+        name: "time",
+        value_reference: 0,
+        description: "Simulation time",
+        causality: Causality::Independent,
+        variability: Variability::Continuous,
+        initial: None,
+        declared_type: Some("Time"),
+        min: None,
+        max: None,
+        access: Access::Real { get: |m| m.sim.time(), set: None },
+    },
+    // Inputs: T1 driving, added to the built-in pulse.
+    input("T1.ax", 1, "Acceleration", "T1 origin linear acceleration along the sled x axis (anterior +), added to the built-in pulse", T1Input::AX),
+    input("T1.az", 2, "Acceleration", "T1 origin linear acceleration along the sled z axis (up +)", T1Input::AZ),
+    input("T1.alpha", 3, "AngularAcceleration", "T1 angular acceleration relative to the sled, extension + (rearward rotation, nose up)", T1Input::ALPHA),
+    // Parameters.
+    parameter("stiffness.scale", 100, None, 0.0, 10.0, "Scale s on the joint stiffness curve (the paper's 0.75 for volunteers)",
+        |m| m.sim.params.stiffness.scale, |m, v| m.sim.params.stiffness.scale = v),
+    parameter("stiffness.flexion.a", 101, Some("Torque"), 0.0, 1000.0, "a_f of M(q) = a_f (exp(b_f q) - 1), flexion (q >= 0)",
+        |m| m.sim.params.stiffness.flexion_a, |m, v| m.sim.params.stiffness.flexion_a = v),
+    parameter("stiffness.flexion.b", 102, Some("InverseAngle"), 0.001, 200.0, "b_f of M(q) = a_f (exp(b_f q) - 1), flexion",
+        |m| m.sim.params.stiffness.flexion_b, |m, v| m.sim.params.stiffness.flexion_b = v),
+    parameter("stiffness.extension.a", 103, Some("Torque"), 0.0, 1000.0, "a_e of M(q) = -a_e (exp(-b_e q) - 1), extension (q < 0)",
+        |m| m.sim.params.stiffness.extension_a, |m, v| m.sim.params.stiffness.extension_a = v),
+    parameter("stiffness.extension.b", 104, Some("InverseAngle"), 0.001, 200.0, "b_e of M(q) = -a_e (exp(-b_e q) - 1), extension",
+        |m| m.sim.params.stiffness.extension_b, |m, v| m.sim.params.stiffness.extension_b = v),
+    parameter("damping.passive", 105, Some("RotationalDamping"), 0.0, 100.0, "Joint damping without muscle activity, c_passive",
+        |m| m.sim.params.damping.passive, |m, v| m.sim.params.damping.passive = v),
+    parameter("damping.peak", 106, Some("RotationalDamping"), 0.0, 100.0, "Joint damping at full muscle activity, c_peak",
+        |m| m.sim.params.damping.peak, |m, v| m.sim.params.damping.peak = v),
+    parameter("damping.tOn", 107, Some("Time"), 0.0, 10.0, "Muscle activity starts rising, after tImpact",
+        |m| m.sim.params.damping.t_on, |m, v| m.sim.params.damping.t_on = v),
+    parameter("damping.tPeak", 108, Some("Time"), 0.0, 10.0, "Muscle activity reaches its peak, after tImpact",
+        |m| m.sim.params.damping.t_peak, |m, v| m.sim.params.damping.t_peak = v),
+    parameter("damping.tHold", 109, Some("Time"), 0.0, 10.0, "Muscle activity starts falling, after tImpact",
+        |m| m.sim.params.damping.t_hold, |m, v| m.sim.params.damping.t_hold = v),
+    parameter("damping.tOff", 110, Some("Time"), 0.0, 10.0, "Muscle activity is back to passive, after tImpact",
+        |m| m.sim.params.damping.t_off, |m, v| m.sim.params.damping.t_off = v),
+    parameter("tImpact", 111, Some("Time"), -1000.0, 1000.0, "Time origin of the damping phases",
+        |m| m.sim.params.damping.t_impact, |m, v| m.sim.params.damping.t_impact = v),
+    parameter("gravity", 112, Some("Acceleration"), 0.0, 100.0, "Gravitational acceleration along -z of the sled frame (0: gravity off)",
+        |m| m.sim.params.gravity, |m, v| m.sim.params.gravity = v),
+    parameter("sledPitch", 113, Some("Angle"), -1.5707963267948966, 1.5707963267948966, "Nose-up tilt of the sled x axis against the horizontal",
+        |m| m.sim.params.sled_pitch, |m, v| m.sim.params.sled_pitch = v),
+    parameter("T1.angle0", 114, Some("Angle"), -3.141592653589793, 3.141592653589793, "Initial T1 rotation relative to the sled, extension +",
+        |m| m.sim.params.t1_angle0, |m, v| m.sim.params.t1_angle0 = v),
+    parameter("NIC.window", 115, Some("Time"), 1e-6, 10.0, "NICmax is the maximum of NIC over 0 <= t <= NIC.window",
+        |m| m.sim.params.nic_window, |m, v| m.sim.params.nic_window = v),
+    parameter("jointAngleLimit", 116, Some("Angle"), 0.01, 3.141592653589793, "Plausibility limit: a joint rotating further (either way) ends the step with fmi2Discard",
+        |m| m.sim.params.joint_angle_limit, |m, v| m.sim.params.joint_angle_limit = v),
+    ScalarVariable {
+        name: "pulse",
+        value_reference: 117,
+        description: "Built-in T1 x-acceleration pulse added to T1.ax: 0 none, 1 Stemper et al. 2004 1.83 m/s, 2 Stemper et al. 2004 2.58 m/s",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        declared_type: None,
+        min: Some(0.0),
+        max: Some(2.0),
+        access: Access::Integer { get: |m| m.sim.params.pulse, set: Some(|m, v| m.sim.params.pulse = v) },
+    },
+    flag("muscleActivity", 118, "Time-varying muscle damping on; false: damping is damping.passive throughout (cadaver, relaxed)",
+        |m| m.sim.params.damping.muscle_activity, |m, v| m.sim.params.damping.muscle_activity = v),
+    flag("gravityPreload", 119, "Preload the joints so the initial posture is a static equilibrium under gravity (muscle tone)",
+        |m| m.sim.params.gravity_preload, |m, v| m.sim.params.gravity_preload = v),
+    // Outputs: kinematics.
+    output("T1.x", 200, Some("Length"), "T1 origin displacement along the sled x axis", |m| m.sim.outputs().t1_x),
+    output("T1.z", 201, Some("Length"), "T1 origin displacement along the sled z axis", |m| m.sim.outputs().t1_z),
+    output("T1.angle", 202, Some("Angle"), "T1 rotation relative to the sled, extension +; starts at T1.angle0", |m| m.sim.outputs().t1_angle),
+    output("head.x", 203, Some("Length"), "Head CG displacement along the sled x axis", |m| m.sim.outputs().head_x),
+    output("head.z", 204, Some("Length"), "Head CG displacement along the sled z axis", |m| m.sim.outputs().head_z),
+    output("head.angle", 205, Some("Angle"), "Head rotation relative to the sled, extension +; starts at T1.angle0", |m| m.sim.outputs().head_angle),
+    output("head.angleRelT1", 206, Some("Angle"), "Head rotation relative to T1, extension +", |m| m.sim.outputs().head_angle_rel_t1),
+    output("OC.xRelT1", 207, Some("Length"), "Occipital condyle displacement relative to T1 along the T1 x axis (retraction: < 0)", |m| m.sim.outputs().oc_x_rel_t1),
+    output("OC.zRelT1", 208, Some("Length"), "Occipital condyle displacement relative to T1 along the T1 z axis", |m| m.sim.outputs().oc_z_rel_t1),
+    output("head.ax", 209, Some("Acceleration"), "Head CG linear acceleration along the head x axis (accelerometer reading without gravity)", |m| m.sim.outputs().head_ax),
+    output("head.az", 210, Some("Acceleration"), "Head CG linear acceleration along the head z axis (accelerometer reading without gravity)", |m| m.sim.outputs().head_az),
+    output("head.omega", 211, Some("AngularVelocity"), "Head angular velocity relative to the sled, extension +", |m| m.sim.outputs().head_omega),
+    output("head.alpha", 212, Some("AngularAcceleration"), "Head angular acceleration relative to the sled, extension +", |m| m.sim.outputs().head_alpha),
+    output("damping.coefficient", 213, Some("RotationalDamping"), "Joint damping coefficient c(t) now", |m| m.sim.outputs().damping_coefficient),
+    // Outputs: loads.
+    output("upperNeck.Fx", 214, Some("Force"), "Force of C1 on the head at the OC along the head x axis (> 0: the neck pushes the head anteriorly)", |m| m.sim.outputs().upper_neck[0]),
+    output("upperNeck.Fz", 215, Some("Force"), "Force of C1 on the head at the OC along the head z axis, tension + (the neck pulls the head inferiorly)", |m| m.sim.outputs().upper_neck[1]),
+    output("upperNeck.My", 216, Some("Torque"), "Moment of C1 on the head, extension + (> 0: flexion loading of the neck); equals joint[1].torque", |m| m.sim.outputs().upper_neck[2]),
+    output("lowerNeck.Fx", 217, Some("Force"), "Force of T1 on C7 at the T1/C7 joint along the T1 x axis (> 0 anterior); its negative is the load on T1", |m| m.sim.outputs().lower_neck[0]),
+    output("lowerNeck.Fz", 218, Some("Force"), "Force of T1 on C7 along the T1 z axis, tension +", |m| m.sim.outputs().lower_neck[1]),
+    output("lowerNeck.My", 219, Some("Torque"), "Moment of T1 on C7, extension +; equals joint[8].torque", |m| m.sim.outputs().lower_neck[2]),
+    // Outputs: injury criteria (from the model's own unfiltered signals).
+    output("NIC", 220, Some("NeckInjuryCriterion"), "NIC(t) = 0.2 m a_rel + v_rel^2, a_rel = T1 minus OC x-acceleration along T1 x (Bostrom et al. 1996), unfiltered", |m| m.sim.outputs().nic),
+    output("NICmax", 221, Some("NeckInjuryCriterion"), "Running maximum of NIC over 0 <= t <= NIC.window, over the integrator's internal steps", |m| m.sim.outputs().nic_max),
+    output("Nkm.NFA", 222, None, "Running maximum of |Fx|/845 N + |My|/88.1 N.m while My > 0 (flexion) and Fx > 0 (anterior), upper neck (Schmitt et al. 2002)", |m| m.sim.outputs().nkm[0]),
+    output("Nkm.NFP", 223, None, "Running maximum of |Fx|/845 N + |My|/88.1 N.m while My > 0 (flexion) and Fx < 0 (posterior), upper neck", |m| m.sim.outputs().nkm[1]),
+    output("Nkm.NEA", 224, None, "Running maximum of |Fx|/845 N + |My|/47.5 N.m while My < 0 (extension) and Fx > 0 (anterior), upper neck", |m| m.sim.outputs().nkm[2]),
+    output("Nkm.NEP", 225, None, "Running maximum of |Fx|/845 N + |My|/47.5 N.m while My < 0 (extension) and Fx < 0 (posterior), upper neck", |m| m.sim.outputs().nkm[3]),
+    JOINTS[0], JOINTS[1], JOINTS[2], JOINTS[3], JOINTS[4], JOINTS[5], JOINTS[6], JOINTS[7],
+    JOINTS[8], JOINTS[9], JOINTS[10], JOINTS[11], JOINTS[12], JOINTS[13], JOINTS[14], JOINTS[15],
+];
