@@ -12,3 +12,10 @@ pub mod variables;
 
 /// The model the exported fmi2 functions serve.
 pub type ExportedModel = head_neck_fmu::HeadNeckFmu;
+pub mod documentation;
+
+/// modelDescription.xml of the FMU, as generated from the variable table.
+pub fn model_description_xml() -> String {
+    use fmi2::model::FmuModel;
+    variables::DESCRIPTION.xml(&ExportedModel::defaults())
+}

@@ -1,0 +1,379 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="HeadNeck" guid="{0c9da541-b441-7890-bc7c-b49f2c4d12f1}" description="Head-neck model for rear-impact (whiplash) simulation after Himmetoglu et al. 2007 (Proc. IMechE Part D 221): head, seven cervical vertebrae and T1 as a planar chain with non-linear joint stiffness and time-varying muscle damping, driven by T1 accelerations" author="headneck project" version="0.1.0" copyright="headneck project contributors" license="MIT" generationTool="headneck 0.1.0 (src/bin/generate_model_description.rs)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="HeadNeck" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+      <DisplayUnit name="g" factor="0.10197162129779283"/>
+    </Unit>
+    <Unit name="m2/s2">
+      <BaseUnit m="2" s="-2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="1/rad">
+      <BaseUnit rad="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad" displayUnit="deg"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </SimpleType>
+    <SimpleType name="AngularAcceleration">
+      <Real quantity="AngularAcceleration" unit="rad/s2" displayUnit="deg/s2"/>
+    </SimpleType>
+    <SimpleType name="Length">
+      <Real quantity="Length" unit="m" displayUnit="mm"/>
+    </SimpleType>
+    <SimpleType name="Acceleration">
+      <Real quantity="Acceleration" unit="m/s2" displayUnit="g"/>
+    </SimpleType>
+    <SimpleType name="NeckInjuryCriterion">
+      <Real quantity="NeckInjuryCriterion" unit="m2/s2"/>
+    </SimpleType>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s" displayUnit="ms"/>
+    </SimpleType>
+    <SimpleType name="Force">
+      <Real quantity="Force" unit="N"/>
+    </SimpleType>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m"/>
+    </SimpleType>
+    <SimpleType name="RotationalDamping">
+      <Real quantity="RotationalDampingConstant" unit="N.m.s/rad"/>
+    </SimpleType>
+    <SimpleType name="InverseAngle">
+      <Real quantity="InverseAngle" unit="1/rad"/>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Life-cycle events: instantiation, initialization, reset, state save and restore"/>
+    <Category name="logStatusWarning" description="Messages returned with fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages returned with fmi2Discard: a step the physics could not complete, a rejected value"/>
+    <Category name="logStatusError" description="Messages returned with fmi2Error: illegal calls and arguments, invalid parameters"/>
+    <Category name="logStatusFatal" description="Messages returned with fmi2Fatal: internal errors"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.3" tolerance="0.000001" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
+      <Real declaredType="Time"/>
+    </ScalarVariable>
+    <ScalarVariable name="T1.ax" valueReference="1" description="T1 origin linear acceleration along the sled x axis (anterior +), added to the built-in pulse" causality="input" variability="continuous">
+      <Real declaredType="Acceleration" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T1.az" valueReference="2" description="T1 origin linear acceleration along the sled z axis (up +)" causality="input" variability="continuous">
+      <Real declaredType="Acceleration" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T1.alpha" valueReference="3" description="T1 angular acceleration relative to the sled, extension + (rearward rotation, nose up)" causality="input" variability="continuous">
+      <Real declaredType="AngularAcceleration" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="stiffness.scale" valueReference="100" description="Scale s on the joint stiffness curve (the paper's 0.75 for volunteers)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="10" start="0.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="stiffness.flexion.a" valueReference="101" description="a_f of M(q) = a_f (exp(b_f q) - 1), flexion (q &gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" min="0" max="1000" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="stiffness.flexion.b" valueReference="102" description="b_f of M(q) = a_f (exp(b_f q) - 1), flexion" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="InverseAngle" min="0.001" max="200" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="stiffness.extension.a" valueReference="103" description="a_e of M(q) = -a_e (exp(-b_e q) - 1), extension (q &lt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" min="0" max="1000" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="stiffness.extension.b" valueReference="104" description="b_e of M(q) = -a_e (exp(-b_e q) - 1), extension" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="InverseAngle" min="0.001" max="200" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.passive" valueReference="105" description="Joint damping without muscle activity, c_passive" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="RotationalDamping" min="0" max="100" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.peak" valueReference="106" description="Joint damping at full muscle activity, c_peak" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="RotationalDamping" min="0" max="100" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.tOn" valueReference="107" description="Muscle activity starts rising, after tImpact" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" min="0" max="10" start="0.075"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.tPeak" valueReference="108" description="Muscle activity reaches its peak, after tImpact" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" min="0" max="10" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.tHold" valueReference="109" description="Muscle activity starts falling, after tImpact" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" min="0" max="10" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.tOff" valueReference="110" description="Muscle activity is back to passive, after tImpact" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" min="0" max="10" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="tImpact" valueReference="111" description="Time origin of the damping phases" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="112" description="Gravitational acceleration along -z of the sled frame (0: gravity off)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Acceleration" min="0" max="100" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="sledPitch" valueReference="113" description="Nose-up tilt of the sled x axis against the horizontal" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T1.angle0" valueReference="114" description="Initial T1 rotation relative to the sled, extension +" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="NIC.window" valueReference="115" description="NICmax is the maximum of NIC over 0 &lt;= t &lt;= NIC.window" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" min="0.000001" max="10" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="jointAngleLimit" valueReference="116" description="Plausibility limit: a joint rotating further (either way) ends the step with fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" min="0.01" max="3.141592653589793" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="pulse" valueReference="117" description="Built-in T1 x-acceleration pulse added to T1.ax: 0 none, 1 Stemper et al. 2004 1.83 m/s, 2 Stemper et al. 2004 2.58 m/s" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="muscleActivity" valueReference="118" description="Time-varying muscle damping on; false: damping is damping.passive throughout (cadaver, relaxed)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravityPreload" valueReference="119" description="Preload the joints so the initial posture is a static equilibrium under gravity (muscle tone)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="T1.x" valueReference="200" description="T1 origin displacement along the sled x axis" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <ScalarVariable name="T1.z" valueReference="201" description="T1 origin displacement along the sled z axis" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <ScalarVariable name="T1.angle" valueReference="202" description="T1 rotation relative to the sled, extension +; starts at T1.angle0" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <ScalarVariable name="head.x" valueReference="203" description="Head CG displacement along the sled x axis" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <ScalarVariable name="head.z" valueReference="204" description="Head CG displacement along the sled z axis" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <ScalarVariable name="head.angle" valueReference="205" description="Head rotation relative to the sled, extension +; starts at T1.angle0" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <ScalarVariable name="head.angleRelT1" valueReference="206" description="Head rotation relative to T1, extension +" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <ScalarVariable name="OC.xRelT1" valueReference="207" description="Occipital condyle displacement relative to T1 along the T1 x axis (retraction: &lt; 0)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <ScalarVariable name="OC.zRelT1" valueReference="208" description="Occipital condyle displacement relative to T1 along the T1 z axis" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <ScalarVariable name="head.ax" valueReference="209" description="Head CG linear acceleration along the head x axis (accelerometer reading without gravity)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration"/>
+    </ScalarVariable>
+    <ScalarVariable name="head.az" valueReference="210" description="Head CG linear acceleration along the head z axis (accelerometer reading without gravity)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration"/>
+    </ScalarVariable>
+    <ScalarVariable name="head.omega" valueReference="211" description="Head angular velocity relative to the sled, extension +" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <ScalarVariable name="head.alpha" valueReference="212" description="Head angular acceleration relative to the sled, extension +" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularAcceleration"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping.coefficient" valueReference="213" description="Joint damping coefficient c(t) now" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="RotationalDamping"/>
+    </ScalarVariable>
+    <ScalarVariable name="upperNeck.Fx" valueReference="214" description="Force of C1 on the head at the OC along the head x axis (&gt; 0: the neck pushes the head anteriorly)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <ScalarVariable name="upperNeck.Fz" valueReference="215" description="Force of C1 on the head at the OC along the head z axis, tension + (the neck pulls the head inferiorly)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <ScalarVariable name="upperNeck.My" valueReference="216" description="Moment of C1 on the head, extension + (&gt; 0: flexion loading of the neck); equals joint[1].torque" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <ScalarVariable name="lowerNeck.Fx" valueReference="217" description="Force of T1 on C7 at the T1/C7 joint along the T1 x axis (&gt; 0 anterior); its negative is the load on T1" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <ScalarVariable name="lowerNeck.Fz" valueReference="218" description="Force of T1 on C7 along the T1 z axis, tension +" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <ScalarVariable name="lowerNeck.My" valueReference="219" description="Moment of T1 on C7, extension +; equals joint[8].torque" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <ScalarVariable name="NIC" valueReference="220" description="NIC(t) = 0.2 m a_rel + v_rel^2, a_rel = T1 minus OC x-acceleration along T1 x (Bostrom et al. 1996), unfiltered" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="NeckInjuryCriterion"/>
+    </ScalarVariable>
+    <ScalarVariable name="NICmax" valueReference="221" description="Running maximum of NIC over 0 &lt;= t &lt;= NIC.window, over the integrator's internal steps" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="NeckInjuryCriterion"/>
+    </ScalarVariable>
+    <ScalarVariable name="Nkm.NFA" valueReference="222" description="Running maximum of |Fx|/845 N + |My|/88.1 N.m while My &gt; 0 (flexion) and Fx &gt; 0 (anterior), upper neck (Schmitt et al. 2002)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="Nkm.NFP" valueReference="223" description="Running maximum of |Fx|/845 N + |My|/88.1 N.m while My &gt; 0 (flexion) and Fx &lt; 0 (posterior), upper neck" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="Nkm.NEA" valueReference="224" description="Running maximum of |Fx|/845 N + |My|/47.5 N.m while My &lt; 0 (extension) and Fx &gt; 0 (anterior), upper neck" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="Nkm.NEP" valueReference="225" description="Running maximum of |Fx|/845 N + |My|/47.5 N.m while My &lt; 0 (extension) and Fx &lt; 0 (posterior), upper neck" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].angle" valueReference="301" description="Rotation of the upper body relative to the lower body at joint 1 (C1/C0, the occipital condyles), extension +; 0 in the initial posture" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].torque" valueReference="321" description="Total joint torque on the upper body at joint 1 (C1/C0, the occipital condyles): spring + damper + gravity preload, extension +" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].angle" valueReference="302" description="Rotation of the upper body relative to the lower body at joint 2 (C2/C1), extension +; 0 in the initial posture" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].torque" valueReference="322" description="Total joint torque on the upper body at joint 2 (C2/C1): spring + damper + gravity preload, extension +" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].angle" valueReference="303" description="Rotation of the upper body relative to the lower body at joint 3 (C3/C2), extension +; 0 in the initial posture" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].torque" valueReference="323" description="Total joint torque on the upper body at joint 3 (C3/C2): spring + damper + gravity preload, extension +" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].angle" valueReference="304" description="Rotation of the upper body relative to the lower body at joint 4 (C4/C3), extension +; 0 in the initial posture" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].torque" valueReference="324" description="Total joint torque on the upper body at joint 4 (C4/C3): spring + damper + gravity preload, extension +" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].angle" valueReference="305" description="Rotation of the upper body relative to the lower body at joint 5 (C5/C4), extension +; 0 in the initial posture" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].torque" valueReference="325" description="Total joint torque on the upper body at joint 5 (C5/C4): spring + damper + gravity preload, extension +" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[6].angle" valueReference="306" description="Rotation of the upper body relative to the lower body at joint 6 (C6/C5), extension +; 0 in the initial posture" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[6].torque" valueReference="326" description="Total joint torque on the upper body at joint 6 (C6/C5): spring + damper + gravity preload, extension +" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[7].angle" valueReference="307" description="Rotation of the upper body relative to the lower body at joint 7 (C7/C6), extension +; 0 in the initial posture" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[7].torque" valueReference="327" description="Total joint torque on the upper body at joint 7 (C7/C6): spring + damper + gravity preload, extension +" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[8].angle" valueReference="308" description="Rotation of the upper body relative to the lower body at joint 8 (T1/C7), extension +; 0 in the initial posture" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[8].torque" valueReference="328" description="Total joint torque on the upper body at joint 8 (T1/C7): spring + damper + gravity preload, extension +" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,138 @@
+//! documentation/index.html of the FMU, generated from the variable table so it cannot drift.
+
+use crate::fmi2::description::{Access, Causality, Description, ScalarVariable};
+use crate::fmi2::model::FmuModel;
+use crate::head_neck_fmu::HeadNeckFmu;
+use crate::model::simulation::{DEFAULT_TOLERANCE, MAX_STEP};
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+fn unit_of(d: &Description<HeadNeckFmu>, v: &ScalarVariable<HeadNeckFmu>) -> String {
+    v.declared_type
+        .and_then(|t| d.types.iter().find(|x| x.name == t))
+        .map(|t| match t.display_unit {
+            Some(du) => format!("{} (shown in {du})", t.unit),
+            None => t.unit.to_string(),
+        })
+        .unwrap_or_else(|| "1".into())
+}
+
+fn start_of(v: &ScalarVariable<HeadNeckFmu>, defaults: &HeadNeckFmu) -> String {
+    if !v.has_start() {
+        return String::new();
+    }
+    match v.access {
+        Access::Real { get, .. } => format!("{}", get(defaults)),
+        Access::Integer { get, .. } => format!("{}", get(defaults)),
+        Access::Boolean { get, .. } => format!("{}", get(defaults)),
+    }
+}
+
+fn table(d: &Description<HeadNeckFmu>, defaults: &HeadNeckFmu, causality: Causality) -> String {
+    let mut rows = String::new();
+    for v in d.variables.iter().filter(|v| v.causality == causality) {
+        let range = match (v.min, v.max) {
+            (Some(a), Some(b)) => format!("[{a}, {b}]"),
+            _ => String::new(),
+        };
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(v.name),
+            v.value_reference,
+            v.type_name(),
+            escape(&unit_of(d, v)),
+            start_of(v, defaults),
+            range,
+            escape(v.description)
+        ));
+    }
+    format!(
+        "<table>\n<tr><th>name</th><th>value reference</th><th>type</th><th>unit</th><th>start</th><th>range</th><th>meaning</th></tr>\n{rows}</table>\n"
+    )
+}
+
+/// The whole page.
+pub fn index_html(d: &Description<HeadNeckFmu>) -> String {
+    let defaults = HeadNeckFmu::defaults();
+    let info = d.info;
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{name} FMU</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:auto}} table{{border-collapse:collapse}} td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style></head>
+<body>
+<h1>{name}: head–neck model for rear impact (FMI 2.0 Co-Simulation)</h1>
+<p>{description}</p>
+<p>Version {version}, GUID <code>{guid}</code>.</p>
+
+<h2>What it computes</h2>
+<p>A planar chain of head (C0), seven cervical vertebrae (C1–C7) and T1 with eight revolute joints
+placed on an arc of radius 190 mm (Himmetoglu, Acar, Taylor, Bouazza-Marouf 2007, Proc. IMechE
+Part D 221, DOI 10.1243/09544070JAUTO467; masses and inertias from its Table 3). T1 is driven by the
+inputs plus an optional built-in pulse; the FMU returns the head motion, the loads at the upper and
+lower neck and the injury criteria NIC/NICmax and Nkm. Each joint carries
+τ = −s·M(q) − c(t)·q̇ + τ<sub>pre</sub>: exponential stiffness M, time-varying damping c(t) following
+the SCM muscle activity pattern, and a gravity preload that makes the initial posture a static
+equilibrium.</p>
+
+<h2>Signs and frames</h2>
+<ul>
+<li>Sled frame: x forward (anterior), z up, y to the occupant's left; motion is planar in x–z.</li>
+<li>Every angle, angular velocity and angular acceleration on the interface is positive in
+<b>extension</b> (rearward rotation of the upper body, nose up).</li>
+<li>Displacements are changes from the initial posture. <code>T1.angle</code> and <code>head.angle</code>
+are orientations relative to the sled and start at <code>T1.angle0</code>.</li>
+<li>Loads are those the body below exerts on the body above: upper neck = C1 on the head at the
+occipital condyles in the head frame; lower neck = T1 on C7 in the T1 frame. Fx &gt; 0 anterior,
+Fz &gt; 0 tension, My extension + (My &gt; 0 is flexion loading of the neck).</li>
+<li>Injury criteria are computed from the model's own unfiltered signals; running maxima are taken
+over the integrator's internal steps.</li>
+</ul>
+
+<h2>Inputs</h2>
+{inputs}
+<h2>Parameters</h2>
+<p><b>Provisional defaults:</b> the stiffness curve (a, b) and the damping magnitudes are placeholders
+until the project's calibration against Stemper et al. 2004 exists; the paper's own curve
+(Jakobsson et al. 1994) is not public. Geometry and inertia follow the paper's Table 3; the damping
+phase times follow its Fig. 10; the stiffness scale 0.75 is the paper's volunteer scale.</p>
+{parameters}
+<h2>Outputs</h2>
+{outputs}
+<h2>Built-in pulses</h2>
+<p><code>pulse</code> = 1 or 2 adds the measured T1 x-acceleration of Stemper, Yoganandan, Pintar
+(2004), Annu. Proc. AAAM 48:149, 1.83 m/s or 2.58 m/s series, to <code>T1.ax</code>; linear between
+samples, zero outside the table. The tables are in <code>resources/</code> with their provenance
+(digitized by the SAFER HBM team, saferhbm/validation, Apache-2.0). They are read at instantiation
+from the resource location; without it, only <code>pulse = 0</code> is possible.</p>
+
+<h2>Numerics and capabilities</h2>
+<ul>
+<li>Integrator: Dormand–Prince 5(4) with error control, sub-stepping every communication step; it
+honours the tolerance of fmi2SetupExperiment (relative; default {tol:e}); internal steps at most
+{max_step} s and landing on every pulse sample and damping phase change.</li>
+<li>canHandleVariableCommunicationStepSize, canGetAndSetFMUstate, canSerializeFMUstate (versioned,
+checksummed), canInterpolateInputs (first-order input derivatives), no directional or output
+derivatives, no asynchronous steps.</li>
+<li>A step the physics cannot complete (tolerance unreachable, or a joint beyond
+<code>jointAngleLimit</code>) returns fmi2Discard; fmi2GetRealStatus(fmi2LastSuccessfulTime) tells where it stopped.</li>
+<li>Log categories: logEvents, logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll.
+Nothing is logged unless logging is on.</li>
+<li>Validity: rear impacts of the severity of the Stemper pulses (Δv up to ~2.6 m/s); segments may
+interpenetrate (no contacts); no head restraint.</li>
+<li>External dependencies: none (the binary links only libc, libm, libgcc_s).</li>
+</ul>
+</body></html>
+"#,
+        name = escape(info.model_name),
+        description = escape(info.description),
+        version = escape(info.version),
+        guid = escape(&d.guid(&defaults)),
+        inputs = table(d, &defaults, Causality::Input),
+        parameters = table(d, &defaults, Causality::Parameter),
+        outputs = table(d, &defaults, Causality::Output),
+        tol = DEFAULT_TOLERANCE,
+        max_step = MAX_STEP,
+    )
+}
