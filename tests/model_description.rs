@@ -1,0 +1,59 @@
+//! The committed modelDescription.xml is what the variable table generates, and the table obeys
+//! the FMI rules the XSD cannot check.
+
+use std::collections::HashSet;
+
+use headneck::fmi2::description::{Causality, Initial};
+use headneck::variables::{DESCRIPTION, TYPES, UNITS};
+
+#[test]
+fn committed_model_description_is_not_stale() {
+    let committed = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/modelDescription.xml")).unwrap();
+    assert!(committed == headneck::model_description_xml(), "stale: run `cargo run --bin generate-model-description`");
+}
+
+#[test]
+fn value_references_and_names_are_unique_and_types_resolve() {
+    let mut names = HashSet::new();
+    let mut vrs = HashSet::new();
+    for v in DESCRIPTION.variables {
+        assert!(names.insert(v.name), "duplicate name {}", v.name);
+        assert!(vrs.insert((v.type_name(), v.value_reference)), "duplicate VR {} for {}", v.value_reference, v.name);
+        assert!(!v.description.is_empty(), "{} has no description", v.name);
+        if let Some(t) = v.declared_type {
+            let ty = TYPES.iter().find(|x| x.name == t).unwrap_or_else(|| panic!("{}: unknown type {t}", v.name));
+            assert!(UNITS.iter().any(|u| u.name == ty.unit), "type {t}: unit {} undefined", ty.unit);
+        }
+        match v.causality {
+            Causality::Output => assert_eq!(v.initial, Some(Initial::Calculated), "{}", v.name),
+            Causality::Parameter => assert!(v.min.is_some() || v.type_name() == "Boolean", "{} needs a range", v.name),
+            _ => {}
+        }
+    }
+    assert_eq!(DESCRIPTION.variables.iter().filter(|v| v.causality == Causality::Independent).count(), 1);
+}
+
+/// Base-unit exponents recomputed from the unit names (kg, m, s, A, K, mol, cd, rad).
+#[test]
+fn unit_exponents_match_their_names() {
+    let expected: &[(&str, [i32; 8])] = &[
+        ("rad", [0, 0, 0, 0, 0, 0, 0, 1]),
+        ("rad/s", [0, 0, -1, 0, 0, 0, 0, 1]),
+        ("rad/s2", [0, 0, -2, 0, 0, 0, 0, 1]),
+        ("m", [0, 1, 0, 0, 0, 0, 0, 0]),
+        ("m/s2", [0, 1, -2, 0, 0, 0, 0, 0]),
+        ("m2/s2", [0, 2, -2, 0, 0, 0, 0, 0]),
+        ("s", [0, 0, 1, 0, 0, 0, 0, 0]),
+        ("N", [1, 1, -2, 0, 0, 0, 0, 0]),
+        ("N.m", [1, 2, -2, 0, 0, 0, 0, 0]),
+        ("N.m.s/rad", [1, 2, -1, 0, 0, 0, 0, -1]),
+        ("1/rad", [0, 0, 0, 0, 0, 0, 0, -1]),
+    ];
+    assert_eq!(UNITS.len(), expected.len());
+    for (name, exps) in expected {
+        let u = UNITS.iter().find(|u| u.name == *name).unwrap();
+        assert_eq!(&u.exponents, exps, "{name}");
+    }
+    let deg = UNITS[0].display_units[0];
+    assert_eq!(deg, ("deg", 57.29577951308232));
+}

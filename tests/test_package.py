@@ -1,0 +1,77 @@
+"""The packaged archive: layout, zip rules, validation, and that it carries what the repo generates."""
+
+import subprocess
+import zipfile
+
+from fmpy.validation import validate_fmu
+
+from conftest import ROOT
+
+EXPECTED = {
+    "modelDescription.xml",
+    "binaries/linux64/HeadNeck.so",
+    "documentation/index.html",
+    "documentation/licenses/LICENSE.txt",
+    "documentation/licenses/stemper2004-data.md",
+    "resources/T1_x_accel_1p83ms.csv",
+    "resources/T1_x_accel_2p58ms.csv",
+}
+
+FMI2_FUNCTIONS = """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
+fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate fmi2Reset
+fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal fmi2SetInteger fmi2SetBoolean
+fmi2SetString fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize
+fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative
+fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep fmi2GetStatus
+fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus""".split()
+
+
+def test_fmpy_validation_finds_no_problem(fmu_path):
+    problems = validate_fmu(str(fmu_path))
+    print("fmpy validate_fmu problems:", problems)
+    assert problems == []
+
+
+def test_archive_layout_and_zip_rules(fmu_path):
+    with zipfile.ZipFile(fmu_path) as z:
+        infos = z.infolist()
+        names = [i.filename for i in infos]
+        assert set(names) == EXPECTED
+        assert names == sorted(names)
+        for i in infos:
+            assert i.compress_type in (zipfile.ZIP_STORED, zipfile.ZIP_DEFLATED), i.filename
+            assert i.extract_version <= 20, (i.filename, i.extract_version)
+            assert i.flag_bits & 1 == 0, i.filename
+            assert (i.external_attr >> 16) & 0o170000 != 0o120000, f"{i.filename} is a symlink"
+            assert "\\" not in i.filename and not i.filename.startswith(("/", ".")) and ".." not in i.filename
+
+
+def test_packaged_description_is_the_committed_one(fmu_path):
+    with zipfile.ZipFile(fmu_path) as z:
+        packaged = z.read("modelDescription.xml").decode()
+    committed = (ROOT / "modelDescription" / "modelDescription.xml").read_text()
+    assert packaged == committed, "modelDescription/modelDescription.xml is stale: run cargo run --bin generate-model-description"
+
+
+def test_binary_exports_exactly_the_34_functions(fmu_path, tmp_path):
+    with zipfile.ZipFile(fmu_path) as z:
+        so = tmp_path / "HeadNeck.so"
+        so.write_bytes(z.read("binaries/linux64/HeadNeck.so"))
+    nm = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout
+    exported = sorted(line.split()[-1] for line in nm.splitlines() if " T " in line)
+    assert exported == sorted(FMI2_FUNCTIONS)
+    needed = subprocess.run(["readelf", "-d", str(so)], capture_output=True, text=True, check=True).stdout
+    libs = sorted(l.split("[")[1].rstrip("]") for l in needed.splitlines() if "NEEDED" in l)
+    print("NEEDED:", libs)
+    assert set(libs) <= {"libc.so.6", "libm.so.6", "libgcc_s.so.1", "ld-linux-x86-64.so.2"}
+
+
+def test_documentation_lists_every_variable(fmu_path):
+    from fmpy import read_model_description
+    md = read_model_description(str(fmu_path))
+    with zipfile.ZipFile(fmu_path) as z:
+        html = z.read("documentation/index.html").decode()
+    for v in md.modelVariables:
+        if v.causality != "independent":
+            assert f"<code>{v.name}</code>" in html, v.name
+    assert md.guid in html

@@ -1,0 +1,113 @@
+"""The packaged FMU driven by fmpy as a user drives it."""
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+
+from headneck_tools import fmu as tools
+
+OUTPUTS_CHECKED = ["head.angleRelT1", "OC.xRelT1", "head.ax", "upperNeck.Fx", "upperNeck.My", "lowerNeck.Fx", "NIC"]
+# Channels that depend on the states only, not directly on the input value now.
+STATE_CHANNELS = ["head.angleRelT1", "OC.xRelT1", "joint[6].angle", "upperNeck.My", "lowerNeck.My"]
+
+
+def relative_difference(a, b, names):
+    """Worst |a − b| over time, relative to the channel's peak in a."""
+    return {n: float(np.max(np.abs(a[n] - b[n])) / np.max(np.abs(a[n]))) for n in names}
+
+
+@pytest.fixture(scope="module")
+def default_run(fmu_path):
+    return tools.simulate(fmu_path)
+
+
+def test_default_experiment_is_a_real_rear_impact(default_run):
+    r = default_run
+    assert r["time"][0] == 0.0 and abs(r["time"][-1] - 0.3) < 1e-12
+    for name in r.dtype.names:
+        assert np.all(np.isfinite(r[name])), name
+    # The T1 pulse integrates to the table's 2.385 m/s; T1 moves forward.
+    assert r["T1.x"][-1] > 0.3
+    # Rear impact: the head lags, the neck extends (extension +) and the OC retracts (x < 0).
+    assert np.max(r["head.angleRelT1"]) > np.radians(10)
+    assert np.min(r["OC.xRelT1"]) < -0.005
+    assert r["NICmax"][-1] > 0 and r["Nkm.NEA"][-1] > 0
+    # joint[1].torque is the upper-neck moment and joint[8].torque the lower-neck moment.
+    assert np.array_equal(r["joint[1].torque"], r["upperNeck.My"])
+    assert np.array_equal(r["joint[8].torque"], r["lowerNeck.My"])
+
+
+def stemper_input(fmu_path):
+    """The built-in 2.58 m/s pulse as an fmpy input table; its drop to zero after the last sample is
+    an event (a repeated time)."""
+    t, a = tools.read_pulse(tools.ROOT / "data" / "stemper2004" / "T1_x_accel_2p58ms.csv")
+    t = np.concatenate([t, [t[-1], 0.3]])
+    a = np.concatenate([a, [0.0, 0.0]])
+    return tools.input_signal(t, ax=a)
+
+
+def test_fmpy_input_run_equals_built_in_pulse(fmu_path, default_run):
+    """simulate_fmu(input=...) holds each input over a communication step (sample and hold), so
+    the response lags by about half a step: a difference of at most ½·h·max|df/dt| per channel.
+    Channels that contain the input acceleration itself (NIC, accelerations, forces) show the held
+    value at each point instead, an error of slope × step, and are checked with derivatives below."""
+    h = 1e-4
+    signal = stemper_input(fmu_path)
+    driven = tools.simulate(fmu_path, start_values={"pulse": 0}, input=signal, output_interval=h)
+    diff = relative_difference(default_run, driven[::int(round(1e-3 / h))], STATE_CHANNELS)
+    t = default_run["time"]
+    for name in STATE_CHANNELS:
+        f = default_run[name]
+        lag_bound = 0.5 * h * np.max(np.abs(np.diff(f) / np.diff(t))) / np.max(np.abs(f))
+        print(f"fmpy input= at 0.1 ms vs built-in pulse, {name}: difference {diff[name]:.2e} of peak, half-step lag bound {lag_bound:.2e}")
+        assert diff[name] < 1.5 * lag_bound
+        assert diff[name] < 0.01
+
+
+def test_input_derivatives_reproduce_the_built_in_pulse(fmu_path, default_run):
+    """With first-order input derivatives the FMU sees the table's linear segments exactly."""
+    signal = stemper_input(fmu_path)
+    sloped = tools.simulate_driven(signal, fmu=fmu_path, step=1e-3, start_values={"pulse": 0})
+    held = tools.simulate_driven(signal, fmu=fmu_path, step=1e-3, start_values={"pulse": 0}, input_derivatives=False)
+    e_sloped = relative_difference(default_run, sloped, OUTPUTS_CHECKED)
+    e_held = max(relative_difference(default_run, held, OUTPUTS_CHECKED).values())
+    print(f"1 ms steps vs built-in pulse: piecewise-constant inputs {e_held:.2e}, with input derivatives {max(e_sloped.values()):.2e}")
+    assert max(e_sloped.values()) < 1e-4
+    assert max(e_sloped.values()) < e_held / 10
+
+
+def test_start_values_change_the_result(fmu_path, default_run):
+    cadaver = tools.simulate(fmu_path, start_values={"muscleActivity": False})
+    stiff = tools.simulate(fmu_path, start_values={"stiffness.scale": 1.5})
+    mild = tools.simulate(fmu_path, start_values={"pulse": 1})
+    peak = lambda r: np.max(r["head.angleRelT1"])
+    print("peak head angle rel T1 (deg): default %.2f, no muscle %.2f, scale 1.5 %.2f, 1.83 m/s pulse %.2f"
+          % tuple(np.degrees(peak(r)) for r in (default_run, cadaver, stiff, mild)))
+    assert peak(stiff) < peak(default_run)
+    assert peak(mild) < peak(default_run)
+    assert not np.allclose(cadaver["head.angleRelT1"], default_run["head.angleRelT1"])
+    assert np.all(cadaver["damping.coefficient"] == cadaver["damping.coefficient"][0])
+
+
+def test_start_values_read_back_in_initialization_mode(fmu_path):
+    """Every start value in the XML is what the binary reports in Initialization Mode."""
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+    md = read_model_description(str(fmu_path))
+    unzipped = extract(str(fmu_path))
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="HeadNeck", instanceName="a")
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    try:
+        for v in md.modelVariables:
+            if v.start is None:
+                continue
+            getter = {"Real": slave.getReal, "Integer": slave.getInteger, "Boolean": slave.getBoolean}[v.type]
+            got = getter([v.valueReference])[0]
+            want = {"Real": float, "Integer": int, "Boolean": lambda s: s in (True, "true", "1")}[v.type](v.start)
+            assert got == want, (v.name, got, want)
+    finally:
+        slave.exitInitializationMode()
+        slave.terminate()
+        slave.freeInstance()
