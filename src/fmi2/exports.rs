@@ -150,7 +150,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         match M::instantiate(resources.as_deref()) {
             Ok(model) => {
                 let inst = Box::new(Instance::new(model, guid, logger));
-                inst.log_event(&format!("instantiated, resources {:?}", resources));
+                inst.log_event(&match &resources {
+                    Some(p) => format!("instantiated with resources in {}", p.display()),
+                    None => "instantiated without a resource location".into(),
+                });
                 Box::into_raw(inst) as Fmi2Component
             }
             Err(m) => refuse(m),
@@ -181,13 +184,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         for &p in ptrs {
             names.push(unsafe { c_str(p) }.ok_or_else(|| error("fmi2SetDebugLogging: a category name is NULL or not UTF-8"))?);
         }
-        let unknown = inst.logger.configure(logging_on != FMI2_FALSE, &names);
-        if unknown.is_empty() {
-            Ok(Status::Ok)
-        } else {
+        // Warn under the settings the call started with, then apply the known categories.
+        let unknown = super::logging::unknown_categories(&names);
+        if !unknown.is_empty() {
             inst.logger.log(Status::Warning, &format!("fmi2SetDebugLogging: unknown log categories {unknown:?} ignored"));
-            Ok(Status::Warning)
         }
+        inst.logger.configure(logging_on != FMI2_FALSE, &names);
+        Ok(if unknown.is_empty() { Status::Ok } else { Status::Warning })
     })
 }
 

@@ -18,6 +18,11 @@ pub const CATEGORIES: [(&str, &str); 6] = [
 ];
 const LOG_ALL: usize = CATEGORIES.len() - 1;
 
+/// The names among `categories` that are not declared.
+pub fn unknown_categories<'a>(categories: &[&'a str]) -> Vec<&'a str> {
+    categories.iter().copied().filter(|n| !CATEGORIES.iter().any(|(c, _)| c == n)).collect()
+}
+
 /// Longest message sent, bytes: importers' buffers (fmpy: 2048) must hold it with the NUL.
 const MAX_MESSAGE: usize = 2000;
 
@@ -55,18 +60,16 @@ impl Logger {
     }
 
     /// fmi2SetDebugLogging: with no categories `on` applies to all; with categories, `on` enables
-    /// exactly those (all others off) and `off` disables those. Unknown names are returned.
-    pub fn configure(&mut self, on: bool, categories: &[&str]) -> Vec<String> {
+    /// exactly those (all others off) and `off` disables those. Unknown names are ignored.
+    pub fn configure(&mut self, on: bool, categories: &[&str]) {
         if categories.is_empty() {
             self.enabled = [on; CATEGORIES.len()];
-            return Vec::new();
+            return;
         }
-        let mut unknown = Vec::new();
         let mut chosen = [false; CATEGORIES.len()];
         for name in categories {
-            match CATEGORIES.iter().position(|(c, _)| c == name) {
-                Some(i) => chosen[i] = true,
-                None => unknown.push(name.to_string()),
+            if let Some(i) = CATEGORIES.iter().position(|(c, _)| c == name) {
+                chosen[i] = true;
             }
         }
         for (i, enabled) in self.enabled.iter_mut().enumerate() {
@@ -76,7 +79,6 @@ impl Logger {
                 *enabled = false;
             }
         }
-        unknown
     }
 
     pub fn is_enabled(&self, status: Status) -> bool {
@@ -138,7 +140,8 @@ mod tests {
     fn category_selection_filters() {
         let mut l = Logger::new(None, std::ptr::null_mut(), "x", true);
         assert!(l.is_enabled(Status::Ok) && l.is_enabled(Status::Error));
-        assert!(l.configure(true, &["logStatusError", "nonsense"]) == vec!["nonsense".to_string()]);
+        assert_eq!(unknown_categories(&["logStatusError", "nonsense"]), vec!["nonsense"]);
+        l.configure(true, &["logStatusError", "nonsense"]);
         assert!(!l.is_enabled(Status::Ok) && l.is_enabled(Status::Error));
         l.configure(false, &["logStatusError"]);
         assert!(!l.is_enabled(Status::Error));
