@@ -1,0 +1,65 @@
+//! The exported functions called from Rust, as a C importer calls them (no logger at all).
+
+use std::ffi::CString;
+
+use headneck::fmi2::exports::*;
+use headneck::fmi2::model::FmuModel;
+use headneck::variables::DESCRIPTION;
+
+fn instantiate(pulse_free: bool) -> *mut std::ffi::c_void {
+    let guid = CString::new(DESCRIPTION.guid(&headneck::ExportedModel::defaults())).unwrap();
+    let uri = CString::new(format!("file://{}/data/stemper2004", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let name = c"rust";
+    // SAFETY: valid NUL-terminated strings; NULL callbacks are accepted.
+    let c = unsafe {
+        fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), if pulse_free { std::ptr::null() } else { uri.as_ptr() }, std::ptr::null(), 0, 0)
+    };
+    assert!(!c.is_null());
+    c
+}
+
+/// 10^6 communication steps of 1 ms: the FMU's time stays exactly the master's t + h.
+#[test]
+fn a_million_steps_keep_time_without_drift() {
+    let c = instantiate(true);
+    let pulse_vr = 117u32;
+    let zero = 0i32;
+    unsafe {
+        assert_eq!(fmi2SetInteger(c, &pulse_vr, 1, &zero), 0);
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        assert_eq!(fmi2ExitInitializationMode(c), 0);
+    }
+    let h = 1e-3;
+    let mut t = 0.0f64;
+    for _ in 0..1_000_000 {
+        assert_eq!(fmi2DoStep(c, t, h, 1), 0);
+        t += h;
+    }
+    let mut last = 0.0;
+    let time_vr = 0u32;
+    let mut time = 0.0;
+    unsafe {
+        assert_eq!(fmi2GetRealStatus(c, 2, &mut last), 0);
+        assert_eq!(fmi2GetReal(c, &time_vr, 1, &mut time), 0);
+        fmi2FreeInstance(c);
+    }
+    println!("after 10^6 steps of 1 ms: master time {t:.17}, fmi2LastSuccessfulTime {last:.17}, time {time:.17}");
+    assert_eq!(last, t);
+    assert_eq!(time, t);
+}
+
+#[test]
+fn works_without_any_callbacks() {
+    let c = instantiate(false);
+    let bad = 4242u32;
+    let mut v = 0.0;
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 1, 1e-6, 0.0, 1, 0.3), 0);
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        assert_eq!(fmi2ExitInitializationMode(c), 0);
+        assert_eq!(fmi2DoStep(c, 0.0, 0.3, 1), 0);
+        assert_eq!(fmi2GetReal(c, &bad, 1, &mut v), 3);
+        fmi2FreeInstance(c);
+    }
+}
