@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# All tests: Rust unit and integration tests, then the Python tests of the packaged FMU.
+# All tests: Rust unit and integration tests, the C-ABI harness under valgrind, then the Python
+# tests of the packaged FMU.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
 cargo test --release --locked
+exports_test=$(cargo test --release --locked --test exports --no-run 2>&1 | grep -o 'target/release/deps/exports-[0-9a-f]*' | head -1)
+valgrind --quiet --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 \
+  "$exports_test" works_without_any_callbacks --test-threads 1
 .venv/bin/python -m pytest -q tests

@@ -50,7 +50,7 @@ fn a_million_steps_keep_time_without_drift() {
 }
 
 #[test]
-fn works_without_any_callbacks() {
+fn works_without_any_callbacks_and_frees_everything() {
     let c = instantiate(false);
     let bad = 4242u32;
     let mut v = 0.0;
@@ -58,7 +58,25 @@ fn works_without_any_callbacks() {
         assert_eq!(fmi2SetupExperiment(c, 1, 1e-6, 0.0, 1, 0.3), 0);
         assert_eq!(fmi2EnterInitializationMode(c), 0);
         assert_eq!(fmi2ExitInitializationMode(c), 0);
-        assert_eq!(fmi2DoStep(c, 0.0, 0.3, 1), 0);
+        assert_eq!(fmi2DoStep(c, 0.0, 0.1, 1), 0);
+        // Save, serialize, deserialize, restore, free: the saved-state paths under the memory checker.
+        let mut state = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut state), 0);
+        assert_eq!(fmi2GetFMUstate(c, &mut state), 0); // reuses the handle
+        let mut size = 0usize;
+        assert_eq!(fmi2SerializedFMUstateSize(c, state, &mut size), 0);
+        let mut bytes = vec![0 as std::ffi::c_char; size];
+        assert_eq!(fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr(), size), 0);
+        let mut copy = std::ptr::null_mut();
+        assert_eq!(fmi2DeSerializeFMUstate(c, bytes.as_ptr(), size, &mut copy), 0);
+        assert_eq!(fmi2DoStep(c, 0.1, 0.2, 1), 0);
+        assert_eq!(fmi2SetFMUstate(c, copy), 0);
+        assert_eq!(fmi2DoStep(c, 0.1, 0.2, 1), 0);
+        assert_eq!(fmi2DeSerializeFMUstate(c, bytes.as_ptr(), size - 1, &mut copy), 3);
+        assert_eq!(fmi2Reset(c), 0);
+        assert_eq!(fmi2FreeFMUstate(c, &mut state), 0);
+        assert_eq!(fmi2FreeFMUstate(c, &mut copy), 0);
+        assert!(state.is_null() && copy.is_null());
         assert_eq!(fmi2GetReal(c, &bad, 1, &mut v), 3);
         fmi2FreeInstance(c);
     }

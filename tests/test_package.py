@@ -75,3 +75,14 @@ def test_documentation_lists_every_variable(fmu_path):
         if v.causality != "independent":
             assert f"<code>{v.name}</code>" in html, v.name
     assert md.guid in html
+
+
+def test_packaging_is_reproducible(fmu_path, tmp_path):
+    """Same sources and library give a byte-identical .fmu (sorted entries, fixed timestamps)."""
+    packager = ROOT / "target" / "release" / "package-fmu"
+    digests = []
+    for name in ("a.fmu", "b.fmu"):
+        out = tmp_path / name
+        subprocess.run([str(packager), "--out", str(out)], check=True, capture_output=True)
+        digests.append(out.read_bytes())
+    assert digests[0] == digests[1] == fmu_path.read_bytes()
