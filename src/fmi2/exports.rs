@@ -32,19 +32,24 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 
 /// Runs `body` on the instance behind `c` with the state-machine check of `function`.
 fn dispatch(c: Fmi2Component, name: &str, function: Function, body: impl FnOnce(&mut Inst) -> Outcome) -> c_int {
+    guarded::<M>(c, name, function, body)
+}
+
+/// The panic guard of every export, for any model type.
+fn guarded<T: FmuModel>(c: Fmi2Component, name: &str, function: Function, body: impl FnOnce(&mut Instance<T>) -> Outcome) -> c_int {
     if c.is_null() {
         return ERROR;
     }
     let result = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: a non-NULL component is one fmi2Instantiate returned and not yet freed.
-        let inst = unsafe { &mut *(c as *mut Inst) };
+        let inst = unsafe { &mut *(c as *mut Instance<T>) };
         inst.call(name, function, body)
     }));
     match result {
         Ok(status) => status as c_int,
         Err(payload) => {
             // SAFETY: as above; the panicking borrow has ended with the unwind.
-            let inst = unsafe { &mut *(c as *mut Inst) };
+            let inst = unsafe { &mut *(c as *mut Instance<T>) };
             inst.fail(super::instance::Failure {
                 status: Status::Fatal,
                 message: format!("{name}: internal error, the instance is unusable: {}", panic_text(&*payload)),
@@ -542,4 +547,26 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, _val
             message: format!("fmi2GetStringStatus: status kind {kind} is not provided (steps are synchronous)"),
         })
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::instance::Mode;
+
+    /// A panic inside an export's body is caught: fmi2Fatal, the instance is poisoned, later
+    /// calls are refused, and freeing it is still safe.
+    #[test]
+    fn a_panic_becomes_fatal_and_poisons_the_instance() {
+        let model = <M as FmuModel>::defaults();
+        let logger = Logger::new(None, std::ptr::null_mut(), "panic-test", false);
+        let c = Box::into_raw(Box::new(Instance::new(model, "guid".into(), logger))) as Fmi2Component;
+        let status = guarded::<M>(c, "fmi2DoStep", Function::SetDebugLogging, |_| panic!("injected"));
+        assert_eq!(status, FATAL);
+        let inst = unsafe { &*(c as *const Inst) };
+        assert_eq!(inst.mode(), Mode::Fatal);
+        assert_eq!(fmi2Reset(c), ERROR);
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), ERROR);
+        unsafe { fmi2FreeInstance(c) };
+    }
 }
