@@ -241,50 +241,57 @@ pub extern "C" fn fmi2Reset(c: Fmi2Component) -> c_int {
 
 // ---- getting and setting values --------------------------------------------------------------
 
+/// The common part of the four Get functions: `read` picks a value of type T from a variable.
+unsafe fn get_values<T>(
+    c: Fmi2Component,
+    name: &str,
+    type_name: &str,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    read: impl Fn(&Access<M>, &M) -> Option<T>,
+) -> c_int {
+    dispatch(c, name, Function::Get, |inst| {
+        let vrs = unsafe { slice(vr, nvr, &format!("{name}: vr")) }?;
+        let out = unsafe { slice_mut(value, nvr, &format!("{name}: value")) }?;
+        inst.get(name, type_name, vrs, out, read)
+    })
+}
+
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut f64) -> c_int {
-    dispatch(c, "fmi2GetReal", Function::Get, |inst| {
-        let vrs = unsafe { slice(vr, nvr, "fmi2GetReal: vr") }?;
-        let out = unsafe { slice_mut(value, nvr, "fmi2GetReal: value") }?;
-        inst.get("fmi2GetReal", "Real", vrs, out, |a, m| match a {
+    unsafe {
+        get_values(c, "fmi2GetReal", "Real", vr, nvr, value, |a, m| match a {
             Access::Real { get, .. } => Some(get(m)),
             _ => None,
         })
-    })
+    }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2Integer) -> c_int {
-    dispatch(c, "fmi2GetInteger", Function::Get, |inst| {
-        let vrs = unsafe { slice(vr, nvr, "fmi2GetInteger: vr") }?;
-        let out = unsafe { slice_mut(value, nvr, "fmi2GetInteger: value") }?;
-        inst.get("fmi2GetInteger", "Integer", vrs, out, |a, m| match a {
+    unsafe {
+        get_values(c, "fmi2GetInteger", "Integer", vr, nvr, value, |a, m| match a {
             Access::Integer { get, .. } => Some(get(m)),
             _ => None,
         })
-    })
+    }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2Boolean) -> c_int {
-    dispatch(c, "fmi2GetBoolean", Function::Get, |inst| {
-        let vrs = unsafe { slice(vr, nvr, "fmi2GetBoolean: vr") }?;
-        let out = unsafe { slice_mut(value, nvr, "fmi2GetBoolean: value") }?;
-        inst.get("fmi2GetBoolean", "Boolean", vrs, out, |a, m| match a {
+    unsafe {
+        get_values(c, "fmi2GetBoolean", "Boolean", vr, nvr, value, |a, m| match a {
             Access::Boolean { get, .. } => Some(if get(m) { FMI2_TRUE } else { FMI2_FALSE }),
             _ => None,
         })
-    })
+    }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2String) -> c_int {
-    dispatch(c, "fmi2GetString", Function::Get, |inst| {
-        let vrs = unsafe { slice(vr, nvr, "fmi2GetString: vr") }?;
-        let out = unsafe { slice_mut(value, nvr, "fmi2GetString: value") }?;
-        // The model has no String variables: any value reference is unknown.
-        inst.get("fmi2GetString", "String", vrs, out, |_, _| None)
-    })
+    // The model has no String variables: any value reference is unknown.
+    unsafe { get_values(c, "fmi2GetString", "String", vr, nvr, value, |_, _| None) }
 }
 
 /// The common part of the four Set functions.
