@@ -111,3 +111,26 @@ def test_start_values_read_back_in_initialization_mode(fmu_path):
         slave.exitInitializationMode()
         slave.terminate()
         slave.freeInstance()
+
+
+def test_serialized_state_continues_a_run_through_simulate_fmu(fmu_path, default_run):
+    """Run to 0.1 s, serialize the state, and let simulate_fmu(fmu_state=bytes) continue in a new
+    instance: the continuation equals the uninterrupted default run."""
+    from fmpy import extract, instantiate_fmu, simulate_fmu
+    md = read_model_description(str(fmu_path))
+    unzipped = extract(str(fmu_path))
+    first = instantiate_fmu(unzipped, md, fmi_type="CoSimulation")
+    simulate_fmu(unzipped, stop_time=0.1, output_interval=1e-3, fmu_instance=first, terminate=False,
+                 set_stop_time=False)  # the saved state keeps stopTime: leave it open
+    state = first.serializeFMUState(first.getFMUState())
+    first.freeInstance()
+    rest = simulate_fmu(unzipped, start_time=0.1, stop_time=0.3, output_interval=1e-3, fmu_state=state,
+                        output=tools.output_names(fmu_path))
+    for name in OUTPUTS_CHECKED:
+        want = np.interp(rest["time"], default_run["time"], default_run[name])
+        err = np.max(np.abs(rest[name] - want)) / np.max(np.abs(default_run[name]))
+        print(f"{name}: continued run vs uninterrupted, max difference {err:.1e} of peak")
+        # fmpy's time points 0.1 + k·1e-3 and k·1e-3 differ in the last bits, so the integrator's
+        # steps end at slightly different times: agreement to within the tolerance (1e-6), not
+        # bitwise (bitwise restore with identical steps: test_abi.py).
+        assert err < 1e-6, name
