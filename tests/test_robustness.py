@@ -142,3 +142,15 @@ def test_random_call_sequences_never_crash(unpacked):
         if state.value:
             lib.fmi2FreeFMUstate(c, C.byref(state))
         s.free()
+
+
+@pytest.mark.parametrize("scheduler", ["threads", "processes"])
+def test_dask_bag_sweep_equals_sequential(fmu_path, scheduler):
+    import dask.bag as db
+    from headneck_tools.fmu import peak_head_angle
+    cases = [{"damping.peak": p} for p in (0.5, 1.0, 2.0, 4.0, 8.0, 16.0)]
+    sequential = [peak_head_angle(c, fmu_path) for c in cases]
+    swept = db.from_sequence(cases, npartitions=3).map(peak_head_angle, fmu=fmu_path).compute(scheduler=scheduler)
+    print(scheduler, "peaks (deg):", [round(float(np.degrees(p)), 3) for p in swept])
+    assert swept == sequential
+    assert len(set(sequential)) == len(cases)

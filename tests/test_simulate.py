@@ -134,3 +134,17 @@ def test_serialized_state_continues_a_run_through_simulate_fmu(fmu_path, default
         # steps end at slightly different times: agreement to within the tolerance (1e-6), not
         # bitwise (bitwise restore with identical steps: test_abi.py).
         assert err < 1e-6, name
+
+
+def test_reference_results_are_reproduced(fmu_path):
+    """reference/ holds the default experiment in FMI cross-check format; fmpy's band check."""
+    from fmpy.util import read_csv, read_ref_opt_file, validate_result
+    ref_dir = tools.ROOT / "reference"
+    opt = read_ref_opt_file(str(ref_dir / "HeadNeck_ref.opt"))
+    reference = read_csv(str(ref_dir / "HeadNeck_ref.csv"))
+    inputs = read_csv(str(ref_dir / "HeadNeck_in.csv"))
+    result = tools.simulate(fmu_path, input=inputs, stop_time=opt["StopTime"], output_interval=opt["StepSize"],
+                            relative_tolerance=opt["RelTol"])
+    outliers = validate_result(result, reference, stop_time=opt["StopTime"])
+    print("fmpy validate_result: largest fraction of outliers", outliers)
+    assert outliers == 0

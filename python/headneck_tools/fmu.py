@@ -104,3 +104,10 @@ def _one_sided(t, values, time, after):
         return float(np.interp(time, t[max(i - 1, 0):], values[max(i - 1, 0):]))
     i = int(np.searchsorted(t, time, side="left"))
     return float(np.interp(time, t[: i + 1], values[: i + 1]))
+
+
+def peak_head_angle(start_values, fmu=FMU_PATH):
+    """Largest head rotation relative to T1 (rad) of the default experiment with `start_values`:
+    the unit of work of parameter sweeps."""
+    result = simulate_fmu(str(fmu), start_values=dict(start_values), output=["head.angleRelT1"])
+    return float(np.max(result["head.angleRelT1"]))

@@ -1,0 +1,31 @@
+"""Writes the FMI-cross-check style reference results of the default experiment to reference/:
+HeadNeck_ref.csv (every output), HeadNeck_ref.opt (StartTime, StopTime, StepSize, RelTol) and
+HeadNeck_in.csv (the inputs: all zero, the built-in pulse drives T1). Regenerate after a change of
+the physics or the defaults, and say why in the commit."""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+
+import numpy as np  # noqa: E402
+from fmpy.util import write_csv  # noqa: E402
+
+from headneck_tools import fmu  # noqa: E402
+
+START, STOP, STEP, TOL = 0.0, 0.3, 1e-3, 1e-6
+
+
+def main():
+    out = fmu.ROOT / "reference"
+    out.mkdir(exist_ok=True)
+    result = fmu.simulate(relative_tolerance=TOL, output_interval=STEP, stop_time=STOP)
+    write_csv(out / "HeadNeck_ref.csv", result)
+    (out / "HeadNeck_ref.opt").write_text(f"StartTime,{START}\nStopTime,{STOP}\nStepSize,{STEP}\nRelTol,{TOL}\n")
+    t = np.array([START, STOP])
+    write_csv(out / "HeadNeck_in.csv", fmu.input_signal(t))
+    print(f"wrote {out}/HeadNeck_ref.csv, HeadNeck_ref.opt, HeadNeck_in.csv")
+
+
+if __name__ == "__main__":
+    main()
