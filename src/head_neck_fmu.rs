@@ -42,6 +42,10 @@ impl FmuModel for HeadNeckFmu {
     }
 
     fn step(&mut self, t_end: f64) -> Result<(), StepRefused> {
+        #[cfg(feature = "fault-injection")]
+        if std::env::var_os("HEADNECK_INJECT_PANIC").is_some() {
+            panic!("panic injected by the fault-injection build");
+        }
         self.sim.advance_to(t_end).map_err(|f| StepRefused { time: f.time, message: f.reason })
     }
 

@@ -133,6 +133,10 @@ class Slave:
         return self.lib.fmi2DoStep(self.c, t, h, 1)
 
     def free(self):
+        """Frees the instance and any FMU state a test kept in `self.state`."""
         if self.c:
+            state = getattr(self, "state", None)
+            if state is not None and state.value:
+                self.lib.fmi2FreeFMUstate(self.c, C.byref(state))
             self.lib.fmi2FreeInstance(self.c)
             self.c = None

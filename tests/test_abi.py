@@ -61,7 +61,7 @@ def calls(s):
     lib, c = s.lib, s.c
     d = reals(0.0)
     i = (C.c_int * 1)(0)
-    state = C.c_void_p()
+    s.state = state = C.c_void_p()  # freed by Slave.free
     return {
         "fmi2SetDebugLogging": (STATES, lambda: lib.fmi2SetDebugLogging(c, 1, 0, None)),
         "fmi2SetupExperiment": (["instantiated"], lambda: lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0)),
@@ -96,7 +96,9 @@ DISCARDING = {"fmi2GetStatus"}
 
 @pytest.mark.parametrize("state", STATES)
 def test_every_function_in_every_state(unpacked, state):
-    names = list(calls(new(unpacked)).keys())
+    lister = new(unpacked)
+    names = list(calls(lister).keys())
+    lister.free()
     for name in names:
         s = new(unpacked)
         bring_to(s, state)
@@ -383,6 +385,27 @@ def test_jittered_variable_steps_match_regular_steps(unpacked):
         assert jittered.step(t, p - t) == OK
         t = p
     final = jittered.outputs()
+    regular.free()
+    jittered.free()
     worst = max(abs(a - b) / max(abs(b), 1e-9) for a, b in zip(final, reference[-1]) if abs(b) > 1e-6)
     print(f"jittered vs regular steps at t = 0.1 s: worst relative difference {worst:.2e}")
     assert worst < 1e-4
+
+
+def test_injected_panic_returns_fatal_and_the_process_survives(unpacked, monkeypatch):
+    """The fault-injection build (scripts/test.sh builds it; it is never packaged) panics inside
+    fmi2DoStep: the call returns fmi2Fatal, the instance refuses further calls, freeing it is safe."""
+    from conftest import ROOT
+    so = ROOT / "target" / "fault-injection" / "release" / "libheadneck.so"
+    assert so.exists(), "build it with: cargo build --release --features fault-injection --target-dir target/fault-injection"
+    lib = Library(so)
+    _, md, resources = unpacked
+    s = Slave(lib, md, resources)
+    s.start()
+    monkeypatch.setenv("HEADNECK_INJECT_PANIC", "1")
+    assert s.step(0.0, 1e-3) == 4
+    assert "internal error" in s.log_text() and "panic injected" in s.log_text()
+    monkeypatch.delenv("HEADNECK_INJECT_PANIC")
+    assert s.step(0.0, 1e-3) == ERROR
+    assert lib.fmi2Reset(s.c) == ERROR
+    s.free()

@@ -1,5 +1,7 @@
 """The packaged archive: layout, zip rules, validation, and that it carries what the repo generates."""
 
+import hashlib
+import os
 import subprocess
 import zipfile
 
@@ -86,3 +88,14 @@ def test_packaging_is_reproducible(fmu_path, tmp_path):
         subprocess.run([str(packager), "--out", str(out)], check=True, capture_output=True)
         digests.append(out.read_bytes())
     assert digests[0] == digests[1] == fmu_path.read_bytes()
+
+
+def test_library_build_is_reproducible(tmp_path):
+    """A second release build of the same commit, in another target directory, gives the same
+    library bytes (and so, with the packaging test above, the same .fmu)."""
+    env = dict(os.environ, CARGO_TARGET_DIR=str(tmp_path / "target"))
+    subprocess.run(["cargo", "build", "--release", "--locked", "--lib"], cwd=ROOT, env=env, check=True, capture_output=True)
+    again = (tmp_path / "target" / "release" / "libheadneck.so").read_bytes()
+    first = (ROOT / "target" / "release" / "libheadneck.so").read_bytes()
+    print("library sha256:", hashlib.sha256(first).hexdigest(), hashlib.sha256(again).hexdigest())
+    assert again == first
