@@ -1,0 +1,106 @@
+"""Scoring model responses against corridors: ISO/TS 18571 against the corridor midline (PyPI
+objective-rating-metrics, 10 kHz as it requires), time inside the corridor, peak errors."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from . import corridors as corridor_files
+from .fmu import FMU_PATH, ROOT, input_signal, read_pulse, simulate, simulate_driven
+
+# Corridor quantity -> (FMU output, factor from SI to the corridor's unit, label).
+CHANNELS = {
+    "head_rel_T1_angle": ("head.angleRelT1", np.degrees(1.0), "head angle relative to T1 (deg, extension +)"),
+    "head_rel_T1_retraction_x": ("OC.xRelT1", 1e3, "head retraction: occipital condyles relative to T1, x (mm)"),
+    "C2-C3_segmental_angle": ("joint[3].angle", np.degrees(1.0), "C2-C3 segmental angle (deg, extension +)"),
+    "C3-C4_segmental_angle": ("joint[4].angle", np.degrees(1.0), "C3-C4 segmental angle (deg)"),
+    "C4-C5_segmental_angle": ("joint[5].angle", np.degrees(1.0), "C4-C5 segmental angle (deg)"),
+    "C5-C6_segmental_angle": ("joint[6].angle", np.degrees(1.0), "C5-C6 segmental angle (deg)"),
+    "C6-C7_segmental_angle": ("joint[7].angle", np.degrees(1.0), "C6-C7 segmental angle (deg)"),
+}
+SEGMENTAL = [q for q in CHANNELS if q.endswith("segmental_angle")]
+
+# The two Stemper et al. 2004 severities: built-in pulse number and corridor file.
+CASES = {
+    "1.8 m/s": (1, ROOT / "data" / "stemper2004" / "corridors_1p8ms.csv"),
+    "2.6 m/s": (2, ROOT / "data" / "stemper2004" / "corridors_2p6ms.csv"),
+}
+CADAVER_START_VALUES = ROOT / "docs" / "validation" / "cadaver-start-values.json"
+ISO_DT = 1e-4  # the rating library works on 10 kHz signals
+
+
+def cadaver_start_values(path=CADAVER_START_VALUES):
+    return json.loads(Path(path).read_text())
+
+
+def run(pulse, start_values, fmu=FMU_PATH, stop_time=0.15):
+    """Model response at 10 kHz; every channel in corridor units. `pulse` is a built-in pulse
+    number, or the path of a T1 x-acceleration table (time ms, m/s^2) fed through the inputs."""
+    if isinstance(pulse, int):
+        r = simulate(fmu, start_values=dict(start_values, pulse=pulse), stop_time=stop_time, output_interval=ISO_DT)
+    else:
+        t, a = read_pulse(pulse)
+        t, a = np.concatenate([t, [t[-1], max(stop_time, t[-1])]]), np.concatenate([a, [0.0, 0.0]])
+        r = simulate_driven(input_signal(t, ax=a), fmu=fmu, step=ISO_DT, stop_time=stop_time,
+                            start_values=dict(start_values, pulse=0))
+    return {"time": r["time"], **{q: r[name] * k for q, (name, k, _) in CHANNELS.items()}}
+
+
+def iso18571(t_ref, ref, t_model, model, span):
+    """ISO/TS 18571 of `model` against `ref` over `span` (s), both resampled at 10 kHz."""
+    from objective_rating_metrics.rating import ISO18571
+    grid = np.arange(span[0], span[1] + 0.5 * ISO_DT, ISO_DT)
+    reference = np.column_stack([grid, np.interp(grid, t_ref, ref)])
+    comparison = np.column_stack([grid, np.interp(grid, t_model, model)])
+    iso = ISO18571(reference, comparison)
+    return {
+        "overall": iso.overall_rating(),
+        "corridor": iso.corridor_rating(),
+        "phase": iso.phase_rating(),
+        "magnitude": iso.magnitude_rating(),
+        "slope": iso.slope_rating(),
+    }
+
+
+def peak(t, v):
+    i = int(np.argmax(np.abs(v)))
+    return float(v[i]), float(t[i])
+
+
+def channel_scores(response, corridor):
+    """Every figure of merit of one channel."""
+    t, v = response["time"], response[corridor.quantity]
+    span = corridor.span
+    inside = (t >= span[0]) & (t <= span[1])
+    model_peak, model_peak_time = peak(t[inside], v[inside])
+    mid_peak, mid_peak_time = peak(corridor.time, corridor.midline)
+    return {
+        "iso18571": iso18571(corridor.time, corridor.midline, t, v, span),
+        "inside_fraction": corridor.inside_fraction(t, v),
+        "peak": {"model": model_peak, "model_time_ms": 1e3 * model_peak_time,
+                 "midline": mid_peak, "midline_time_ms": 1e3 * mid_peak_time,
+                 "error": model_peak - mid_peak, "time_error_ms": 1e3 * (model_peak_time - mid_peak_time)},
+    }
+
+
+def score_all(start_values, fmu=FMU_PATH, cases=None, channels=None):
+    """{case: {quantity: scores}} and the responses, for the given start values."""
+    scores, responses = {}, {}
+    for case, (pulse, path) in (cases or CASES).items():
+        corridors = corridor_files.load(path)
+        responses[case] = response = run(pulse, start_values, fmu)
+        scores[case] = {q: channel_scores(response, corridors[q]) for q in (channels or CHANNELS) if q in corridors}
+    return scores, responses
+
+
+def average_curve_scores(response, corridors, span=(0.0, 0.120)):
+    """ISO/TS 18571 of the segmental angles against the Humm et al. 2021 average curves over
+    0-120 ms, as the SAFER HBM v11.0 validation reports them."""
+    out = {}
+    for q in SEGMENTAL:
+        c = corridors[q]
+        if c.average is None:
+            continue
+        out[q] = iso18571(c.average_time, c.average, response["time"], response[q], span)
+    return out

@@ -1,0 +1,77 @@
+"""Fits the joint stiffness curve (a_f, b_f, a_e, b_e) and the passive damping to response
+corridors, evaluating candidates in parallel on dask.distributed.
+
+  .venv/bin/python scripts/calibrate.py --out calibration.json                # both Stemper severities
+  .venv/bin/python scripts/calibrate.py --scheduler tcp://HOST:8786 ...       # an existing cluster
+  .venv/bin/python scripts/calibrate.py --case 2=my_corridors.csv --case my_pulse.csv=other.csv
+
+A case is PULSE=CORRIDORS: PULSE a built-in pulse number (1, 2) or a T1 x-acceleration CSV
+(# comments, header, time_ms, m/s^2); CORRIDORS a CSV in the format of data/stemper2004. The
+objective and optimizer are described in python/headneck_tools/calibration.py; a run is
+reproducible from its seed and writes its settings and result to --out."""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+
+from headneck_tools import calibration, validation  # noqa: E402
+from headneck_tools.fmu import FMU_PATH  # noqa: E402
+
+
+def parse_case(text):
+    pulse, _, corridors = text.partition("=")
+    if not corridors:
+        raise argparse.ArgumentTypeError(f"case '{text}' is not PULSE=CORRIDORS")
+    for path in [corridors] + ([] if pulse.isdigit() else [pulse]):
+        if not Path(path).is_file():
+            raise argparse.ArgumentTypeError(f"case '{text}': {path} does not exist")
+    return (int(pulse) if pulse.isdigit() else str(Path(pulse).resolve())), str(Path(corridors).resolve())
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--case", action="append", type=parse_case, help="PULSE=CORRIDORS (repeatable); default: both Stemper severities")
+    p.add_argument("--scheduler", help="address of an existing dask scheduler; default: a LocalCluster")
+    p.add_argument("--workers", type=int, default=2, help="LocalCluster workers (default 2)")
+    p.add_argument("--seed", type=int, default=2026)
+    p.add_argument("--popsize", type=int, default=8, help="differential evolution population per parameter")
+    p.add_argument("--maxiter", type=int, default=10, help="generations after the initial population")
+    p.add_argument("--start-values", default=str(validation.CADAVER_START_VALUES), help="JSON of the fixed start values")
+    p.add_argument("--fmu", default=str(FMU_PATH))
+    p.add_argument("--out", default="calibration.json")
+    args = p.parse_args(argv)
+
+    cases = ({f"case {i + 1}": c for i, c in enumerate(args.case)} if args.case
+             else {name: (pulse, str(path)) for name, (pulse, path) in validation.CASES.items()})
+    base = validation.cadaver_start_values(args.start_values)
+
+    from distributed import Client, LocalCluster
+    cluster = None if args.scheduler else LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True)
+    client = Client(args.scheduler or cluster)
+    try:
+        x, best, history, nfev = calibration.calibrate(client, base, cases, args.fmu, args.seed, args.popsize,
+                                                       args.maxiter, sys.stderr)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    fitted = calibration.start_values_for(x, {})
+    record = {
+        "objective": "maximize the mean ISO/TS 18571 overall rating against the corridor midline over all channels and cases",
+        "optimizer": {"method": "scipy.optimize.differential_evolution", "seed": args.seed, "popsize": args.popsize,
+                      "maxiter": args.maxiter, "updating": "deferred", "polish": False, "init": "latinhypercube"},
+        "parameters": [{"name": n, "lower": lo, "upper": hi} for n, lo, hi in calibration.PARAMETERS],
+        "fixed_start_values": base,
+        "cases": {name: {"pulse": pulse, "corridors": path} for name, (pulse, path) in cases.items()},
+        "result": {"start_values": fitted, "mean_iso18571": best, "evaluations": nfev, "best_per_generation": history},
+    }
+    Path(args.out).write_text(json.dumps(record, indent=2) + "\n")
+    print(f"best mean ISO/TS 18571 {best:.4f} after {nfev} evaluations: {json.dumps(fitted)}")
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()
