@@ -93,10 +93,13 @@ over the integrator's internal steps.</li>
 <h2>Inputs</h2>
 {inputs}
 <h2>Parameters</h2>
-<p><b>Provisional defaults:</b> the stiffness curve (a, b) and the damping magnitudes are placeholders
-until the project's calibration against Stemper et al. 2004 exists; the paper's own curve
-(Jakobsson et al. 1994) is not public. Geometry and inertia follow the paper's Table 3; the damping
-phase times follow its Fig. 10; the stiffness scale 0.75 is the paper's volunteer scale.</p>
+<p><b>Defaults:</b> the paper's volunteer: stiffness scale 0.75 and muscle activity on. The stiffness
+curve (a, b) and the passive damping were calibrated by the project against the Stemper et al. 2004
+cadaver corridors (the paper's own curve, Jakobsson et al. 1994, is not public); the active damping
+peak is an <b>estimate</b> from the 30–35 % reduction of head motion with muscle activity the paper
+cites. Geometry and inertia follow the paper's Table 3, the damping phase times its Fig. 10. The
+corridors end at about 130 ms: later motion is outside the validated range. For the cadaver
+configuration set stiffness.scale = 1 and muscleActivity = false.</p>
 {parameters}
 <h2>Outputs</h2>
 {outputs}

@@ -38,26 +38,42 @@ def _bound(points):
     return np.array([p[0] for p in points]), np.array([p[1] for p in points])
 
 
+# The digitized outlines close with near-vertical edges of several vertices at both ends; the
+# first and last 2 ms of an outline's time range are left out of the corridor so those edges
+# are not taken for bounds.
+CLOSING_EDGE = 2e-3
+
+
 def polygon_to_bounds(times_ms, values, samples=1000):
     """A closed outline that runs out along one bound and back along the other: the two bounds
-    interpolated on their common time span (s)."""
+    interpolated on their common time span (s), without the closing edges at the ends."""
     times = np.asarray(times_ms, dtype=float) * 1e-3
     values = np.asarray(values, dtype=float)
     turn = int(np.argmax(times))
+    # The latest vertex ends the outbound edge; the closing edge back from it is not a bound.
     t_out, v_out = _bound(zip(times[: turn + 1], values[: turn + 1]))
-    t_back, v_back = _bound(zip(times[turn:], values[turn:]))
-    start, end = max(t_out[0], t_back[0]), min(t_out[-1], t_back[-1])
+    t_back, v_back = _bound(zip(times[turn + 1:], values[turn + 1:]))
+    start = max(t_out[0], t_back[0], times.min() + CLOSING_EDGE)
+    end = min(t_out[-1], t_back[-1], times.max() - CLOSING_EDGE)
     grid = np.linspace(start, end, samples)
     a, b = np.interp(grid, t_out, v_out), np.interp(grid, t_back, v_back)
     return grid, np.minimum(a, b), np.maximum(a, b)
 
 
-def load(path):
-    """{quantity: Corridor} from one corridor CSV."""
+STEMPER = "Stemper2004_PMHS_5M5F"
+
+
+def load(path, dataset=STEMPER):
+    """{quantity: Corridor} from one corridor CSV: the polygons of `dataset` (if the file has it,
+    else of the first dataset with polygons), with any dataset's average curve attached."""
     rows = [r for r in csv.DictReader(l for l in Path(path).read_text().splitlines() if l.strip() and not l.startswith("#"))]
+    with_polygons = [r["dataset"] for r in rows if r["curve_type"] == "corridor_polygon"]
+    if dataset not in with_polygons:
+        dataset = with_polygons[0] if with_polygons else None
     by_kind = {}
     for r in rows:
-        by_kind.setdefault((r["quantity"], r["curve_type"]), []).append(r)
+        if r["curve_type"] != "corridor_polygon" or r["dataset"] == dataset:
+            by_kind.setdefault((r["quantity"], r["curve_type"]), []).append(r)
     corridors = {}
     for (quantity, kind), points in by_kind.items():
         if kind != "corridor_polygon":

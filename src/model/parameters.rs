@@ -26,20 +26,21 @@ pub struct Parameters {
 }
 
 impl Default for Parameters {
-    /// PROVISIONAL defaults: the stiffness curve and damping magnitudes are placeholders until the
-    /// project's calibration against Stemper et al. 2004 exists (docs/model.md says so).
+    /// The paper's volunteer (scale 0.75, muscle activity on) on the project's calibrated cadaver
+    /// curve and passive damping (docs/validation/calibration.json); the active peak is an
+    /// estimate (docs/validation/peak-damping-estimate.json). Provenance table: docs/model.md.
     fn default() -> Self {
         Parameters {
             stiffness: Stiffness {
                 scale: 0.75,
-                flexion_a: 5.0,
-                flexion_b: 10.0,
-                extension_a: 5.0,
-                extension_b: 10.0,
+                flexion_a: 3.966,
+                flexion_b: 4.932,
+                extension_a: 7.774,
+                extension_b: 2.548,
             },
             damping: Damping {
-                passive: 0.5,
-                peak: 2.0,
+                passive: 0.7317,
+                peak: 11.938,
                 t_on: 0.075,
                 t_peak: 0.100,
                 t_hold: 0.150,

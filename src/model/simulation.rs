@@ -116,13 +116,11 @@ struct Equations<'a> {
     preload: &'a JointVector,
 }
 
-/// Everything the dynamics gives at one instant.
-struct Evaluation {
+/// The chain's configuration and applied torques at one instant, before the dynamics.
+struct ChainState {
     cfg: Configuration,
     base: BaseMotion,
     torque: JointVector,
-    qdd: JointVector,
-    a_rel: f64,
 }
 
 impl Equations<'_> {
@@ -143,24 +141,22 @@ impl Equations<'_> {
         JointVector::from_fn(|i, _| s.torque(y[i]) - c * y[QD + i] + self.preload[i])
     }
 
-    fn evaluate(&self, t: f64, y: &State) -> Evaluation {
+    fn chain_state(&self, t: f64, y: &State) -> ChainState {
         let base = self.base_motion(t, y);
         let q = y.fixed_rows::<N_BODIES>(0).into_owned();
         let qd = y.fixed_rows::<N_BODIES>(QD).into_owned();
         let cfg = Configuration::new(self.geom, &base, &q, &qd);
-        let torque = self.joint_torques(t, y);
-        let (qdd, bias) = forward_dynamics(self.geom, &cfg, &base, &torque, self.gravity);
-        let (t1_x_axis, _) = cfg.base_axes();
-        let a_rel = (base.accel - oc_acceleration(&cfg, &bias, &qdd)).dot(&t1_x_axis);
-        Evaluation { cfg, base, torque, qdd, a_rel }
+        ChainState { cfg, base, torque: self.joint_torques(t, y) }
     }
 
     fn derivative(&self, t: f64, y: &State) -> State {
-        let e = self.evaluate(t, y);
+        let e = self.chain_state(t, y);
+        let (qdd, bias) = forward_dynamics(self.geom, &e.cfg, &e.base, &e.torque, self.gravity);
+        let (t1_x_axis, _) = e.cfg.base_axes();
         let mut d = State::zeros();
         for i in 0..N_BODIES {
             d[i] = y[QD + i];
-            d[QD + i] = e.qdd[i];
+            d[QD + i] = qdd[i];
         }
         d[T1_ANGLE] = y[T1_OMEGA];
         d[T1_OMEGA] = e.base.alpha;
@@ -168,14 +164,16 @@ impl Equations<'_> {
         d[T1_Z] = y[T1_VZ];
         d[T1_VX] = e.base.accel.x;
         d[T1_VZ] = e.base.accel.y;
-        d[V_REL] = e.a_rel;
+        d[V_REL] = (e.base.accel - oc_acceleration(&e.cfg, &bias, &qdd)).dot(&t1_x_axis);
         d
     }
 
-    /// Interface outputs at (t, y); the criteria maxima are filled in by the caller.
-    fn outputs(&self, t: f64, y: &State) -> Outputs {
-        let e = self.evaluate(t, y);
-        let loads = inverse_dynamics(self.geom, &e.cfg, &e.base, &e.qdd, self.gravity);
+    /// Interface outputs at (t, y) with its derivative `dydt` (q̈ and a_rel come from there, so
+    /// the forward dynamics is not solved twice); the criteria maxima are filled in by the caller.
+    fn outputs(&self, t: f64, y: &State, dydt: &State) -> Outputs {
+        let e = self.chain_state(t, y);
+        let qdd = dydt.fixed_rows::<N_BODIES>(QD).into_owned();
+        let loads = inverse_dynamics(self.geom, &e.cfg, &e.base, &qdd, self.gravity);
         let head = N_BODIES - 1;
         let (head_x_axis, head_z_axis) = e.cfg.body_axes(head);
         let (t1_x_axis, t1_z_axis) = e.cfg.base_axes();
@@ -206,7 +204,7 @@ impl Equations<'_> {
             damping_coefficient: self.params.damping.coefficient(t),
             upper_neck: [upper.dot(&head_x_axis), -upper.dot(&head_z_axis), -e.torque[head]],
             lower_neck: [lower.dot(&t1_x_axis), -lower.dot(&t1_z_axis), -e.torque[0]],
-            nic: nic(e.a_rel, y[V_REL]),
+            nic: nic(dydt[V_REL], y[V_REL]),
             ..Outputs::default()
         };
         for n in 0..N_BODIES {
@@ -279,7 +277,7 @@ impl HeadNeck {
         self.input.since = start_time;
         self.preload = if self.params.gravity_preload { self.static_gravity_torques() } else { JointVector::zeros() };
         self.derivative = self.equations().derivative(start_time, &self.state);
-        let out = self.equations().outputs(start_time, &self.state);
+        let out = self.equations().outputs(start_time, &self.state, &self.derivative);
         self.criteria = InjuryCriteria::start(start_time, out.nic, out.upper_neck[0], out.upper_neck[2], self.nic_window_end());
         self.outputs = self.with_criteria(out);
         Ok(())
@@ -391,8 +389,8 @@ impl HeadNeck {
             let mut result = Ok(());
             while t < t_end && result.is_ok() && implausible.is_none() {
                 let stop = self.next_breakpoint(t, t_end);
-                result = integrator.advance(&mut f, &tol, &mut t, &mut y, &mut dydt, stop, |ts, ys, _| {
-                    let out = eq.outputs(ts, ys);
+                result = integrator.advance(&mut f, &tol, &mut t, &mut y, &mut dydt, stop, |ts, ys, dys| {
+                    let out = eq.outputs(ts, ys, dys);
                     criteria.update(ts, out.nic, out.upper_neck[0], out.upper_neck[2], window_end);
                     if let Some(i) = (0..N_BODIES).find(|&i| ys[i].abs() > limit) {
                         implausible = Some((ts, i, ys[i]));
@@ -408,7 +406,7 @@ impl HeadNeck {
         self.state = y;
         self.integrator = integrator;
         self.criteria = criteria;
-        let out = self.equations().outputs(self.time, &self.state);
+        let out = self.equations().outputs(self.time, &self.state, &self.derivative);
         self.outputs = self.with_criteria(out);
         if let Some((time, joint, angle)) = implausible {
             return Err(StepFailure {

@@ -1,0 +1,62 @@
+"""ESTIMATE of the active damping peak c_peak (`damping.peak`), from a stated argument:
+Kingma et al. and Ono et al. (cited in Himmetoglu et al. 2007, section 3) saw 30-35 % less head
+motion with muscle activity (precontracted, aware volunteers) than relaxed. We take the midpoint,
+32.5 %, as the reduction of the peak head rotation relative to T1 that the muscle-activity phase
+must give in the FMU's volunteer configuration (its defaults: stiffness scale 0.75, muscle
+activity on) on the default pulse (Stemper 2.58 m/s), against the same run with muscle activity
+off, and find c_peak by bisection. The peak is taken over 0-150 ms: the corridors validate the
+model up to about 130 ms, and volunteers' head rotation peaks in that time. Writes
+docs/validation/peak-damping-estimate.json.
+
+  .venv/bin/python scripts/estimate_peak_damping.py"""
+
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+
+import numpy as np  # noqa: E402
+
+from headneck_tools.fmu import FMU_PATH, ROOT, simulate  # noqa: E402
+
+REDUCTION = 0.325
+WINDOW = 0.15  # s
+
+
+def peak_rotation(start_values):
+    r = simulate(FMU_PATH, start_values=start_values, stop_time=WINDOW)
+    return float(np.max(r["head.angleRelT1"]))
+
+
+def main():
+    relaxed = peak_rotation({"muscleActivity": False})
+    target = (1.0 - REDUCTION) * relaxed
+    lo, hi = 0.0, 50.0
+    if peak_rotation({"damping.peak": hi}) > target:
+        sys.exit(f"even damping.peak = {hi} does not reduce the peak by {REDUCTION:.1%}")
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        if peak_rotation({"damping.peak": mid}) > target:
+            lo = mid
+        else:
+            hi = mid
+    c_peak = round(hi, 3)
+    reached = peak_rotation({"damping.peak": c_peak})
+    record = {
+        "label": "ESTIMATE, not a measurement",
+        "argument": "30-35 % less head motion with muscle activity (Kingma et al., Ono et al., as cited by Himmetoglu et al. 2007); midpoint 32.5 % reduction of the peak head rotation relative to T1, volunteer configuration (FMU defaults), Stemper 2.58 m/s pulse, peak over 0-150 ms, against muscle activity off",
+        "window_s": WINDOW,
+        "peak_head_rotation_relaxed_deg": float(np.degrees(relaxed)),
+        "target_deg": float(np.degrees(target)),
+        "damping.peak": c_peak,
+        "peak_head_rotation_with_estimate_deg": float(np.degrees(reached)),
+        "reduction_reached": 1.0 - reached / relaxed,
+    }
+    out = ROOT / "docs" / "validation" / "peak-damping-estimate.json"
+    out.write_text(json.dumps(record, indent=2) + "\n")
+    print(json.dumps(record, indent=2))
+
+
+if __name__ == "__main__":
+    main()
