@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeadNeck" guid="{1a833f8a-fd9d-5dcf-dbd7-8fb095d2eaaa}" description="Head-neck model for rear-impact (whiplash) simulation after Himmetoglu et al. 2007 (Proc. IMechE Part D 221): head, seven cervical vertebrae and T1 as a planar chain with non-linear joint stiffness and time-varying muscle damping, driven by T1 accelerations" author="headneck project" version="0.1.0" copyright="headneck project contributors" license="MIT" generationTool="headneck 0.1.0 (src/bin/generate_model_description.rs)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HeadNeck" guid="{982aae47-de95-15fe-779f-5348a4d4ab5b}" description="Head-neck model for rear-impact (whiplash) simulation after Himmetoglu et al. 2007 (Proc. IMechE Part D 221): head, seven cervical vertebrae and T1 as a planar chain with non-linear joint stiffness and time-varying muscle damping, driven by T1 accelerations" author="headneck project" version="0.1.0" copyright="headneck project contributors" license="MIT" generationTool="headneck 0.1.0 (src/bin/generate_model_description.rs)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HeadNeck" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -103,22 +103,22 @@
       <Real min="0" max="10" start="0.75"/>
     </ScalarVariable>
     <ScalarVariable name="stiffness.flexion.a" valueReference="101" description="a_f of M(q) = a_f (exp(b_f q) - 1), flexion (q &gt;= 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Torque" min="0" max="1000" start="3.966"/>
+      <Real declaredType="Torque" min="0" max="1000" start="5.882"/>
     </ScalarVariable>
     <ScalarVariable name="stiffness.flexion.b" valueReference="102" description="b_f of M(q) = a_f (exp(b_f q) - 1), flexion" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="InverseAngle" min="0.001" max="200" start="4.932"/>
+      <Real declaredType="InverseAngle" min="0.001" max="200" start="1.28"/>
     </ScalarVariable>
     <ScalarVariable name="stiffness.extension.a" valueReference="103" description="a_e of M(q) = -a_e (exp(-b_e q) - 1), extension (q &lt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Torque" min="0" max="1000" start="7.774"/>
+      <Real declaredType="Torque" min="0" max="1000" start="8.714"/>
     </ScalarVariable>
     <ScalarVariable name="stiffness.extension.b" valueReference="104" description="b_e of M(q) = -a_e (exp(-b_e q) - 1), extension" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="InverseAngle" min="0.001" max="200" start="2.548"/>
+      <Real declaredType="InverseAngle" min="0.001" max="200" start="2.378"/>
     </ScalarVariable>
     <ScalarVariable name="damping.passive" valueReference="105" description="Joint damping without muscle activity, c_passive" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" max="100" start="0.7317"/>
+      <Real declaredType="RotationalDamping" min="0" max="100" start="0.9705"/>
     </ScalarVariable>
     <ScalarVariable name="damping.peak" valueReference="106" description="Joint damping at full muscle activity, c_peak" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" max="100" start="11.938"/>
+      <Real declaredType="RotationalDamping" min="0" max="100" start="13.35"/>
     </ScalarVariable>
     <ScalarVariable name="damping.tOn" valueReference="107" description="Muscle activity starts rising, after tImpact" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" min="0" max="10" start="0.075"/>

@@ -33,14 +33,14 @@ impl Default for Parameters {
         Parameters {
             stiffness: Stiffness {
                 scale: 0.75,
-                flexion_a: 3.966,
-                flexion_b: 4.932,
-                extension_a: 7.774,
-                extension_b: 2.548,
+                flexion_a: 5.882,
+                flexion_b: 1.28,
+                extension_a: 8.714,
+                extension_b: 2.378,
             },
             damping: Damping {
-                passive: 0.7317,
-                peak: 11.938,
+                passive: 0.9705,
+                peak: 13.35,
                 t_on: 0.075,
                 t_peak: 0.100,
                 t_hold: 0.150,

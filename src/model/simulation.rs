@@ -29,6 +29,9 @@ const V_REL: usize = T1_ANGLE + 6;
 
 /// Default relative tolerance when the master gives none.
 pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+/// The local error per step is held to this fraction of the tolerance, so the error accumulated
+/// over a run of thousands of steps stays within the tolerance (energy test, tests/physics.rs).
+const LOCAL_ERROR_FRACTION: f64 = 0.25;
 /// Longest internal step, s: keeps the running maxima finely sampled.
 pub const MAX_STEP: f64 = 1e-3;
 const INITIAL_STEP: f64 = 1e-5;
@@ -373,7 +376,8 @@ impl HeadNeck {
 
     /// Integrates to `t_end`. On failure the model is left at its last good point.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), StepFailure> {
-        let tol = Tolerance { relative: self.tolerance, absolute: self.tolerance * nominal_magnitudes() };
+        let local = self.tolerance * LOCAL_ERROR_FRACTION;
+        let tol = Tolerance { relative: local, absolute: local * nominal_magnitudes() };
         let limit = self.params.joint_angle_limit;
         let window_end = self.nic_window_end();
         let mut t = self.time;
