@@ -32,7 +32,7 @@ SEGMENT_AIM = 0.60
 
 
 def figure(quantity, responses, corridor_sets, path):
-    _, label_unit_factor, label = None, None, validation.CHANNELS[quantity][2]
+    label = validation.CHANNELS[quantity][2]
     fig, axes = plt.subplots(1, len(responses), figsize=(11, 4), sharey=True)
     for ax, (case, response) in zip(np.atleast_1d(axes), responses.items()):
         c = corridor_sets[case][quantity]
@@ -43,11 +43,11 @@ def figure(quantity, responses, corridor_sets, path):
         t = response["time"]
         ax.plot(t * 1e3, response[quantity], "C0", lw=2, label="HeadNeck FMU")
         ax.set_xlim(0, 150)
+        ax.legend(fontsize=8)
         ax.set_title(f"{case}")
         ax.set_xlabel("time (ms)")
         ax.grid(alpha=0.3)
     np.atleast_1d(axes)[0].set_ylabel(label)
-    np.atleast_1d(axes)[0].legend(fontsize=8)
     fig.suptitle(f"{label}: cadaver configuration (muscle activity off)")
     fig.tight_layout()
     fig.savefig(path, dpi=100)

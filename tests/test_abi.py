@@ -409,3 +409,20 @@ def test_injected_panic_returns_fatal_and_the_process_survives(unpacked, monkeyp
     assert s.step(0.0, 1e-3) == ERROR
     assert lib.fmi2Reset(s.c) == ERROR
     s.free()
+
+
+def test_a_step_the_integrator_cannot_complete_is_discarded(slave):
+    """An absurd (finite) T1 acceleration: the integrator cannot complete the step, so fmi2DoStep
+    returns fmi2Discard at the last good time with no NaN outputs. (Regression: this once
+    panicked in the mass-matrix factorization and returned fmi2Fatal.)"""
+    slave.start({"pulse": 0})
+    assert slave.step(0.0, 1e-3) == OK
+    assert slave.set("T1.ax", 1e300) == OK
+    assert slave.step(1e-3, 1e-3) == DISCARD
+    t = (C.c_double * 1)()
+    assert slave.lib.fmi2GetRealStatus(slave.c, 2, t) == OK
+    print(f"last successful time {t[0]} s; log: {slave.log_text().splitlines()[-1]}")
+    assert t[0] == 1e-3
+    text = slave.log_text()
+    assert "cannot meet the tolerance" in text or "non-finite values" in text
+    assert not any(np.isnan(slave.outputs()))

@@ -8,7 +8,7 @@ import threading
 import numpy as np
 import pytest
 
-from fmi2_abi import ERROR, FATAL, OK, Library, Slave, reals, unpack, vrs
+from fmi2_abi import DISCARD, ERROR, FATAL, OK, Library, Slave, reals, unpack, vrs
 
 
 @pytest.fixture(scope="module")
@@ -84,12 +84,17 @@ def test_random_call_sequences_never_crash(unpacked):
     lib = Library(so)
     rng = np.random.default_rng(2026)
     all_vrs = [v.valueReference for v in md.modelVariables] + [9999, 2 ** 32 - 1]
+    input_vrs = [v.valueReference for v in md.modelVariables if v.causality == "input"]
     values = [0.0, 1.0, -1.0, 1e300, -1e300, float("nan"), float("inf"), 0.01, 0.3]
     state = C.c_void_p()
     for sequence in range(300):
         s = Slave(lib, md, resources, logging_on=bool(rng.integers(2)))
         c = s.c
         t = 0.0
+        if rng.random() < 0.5:  # half the sequences start from a running instance
+            lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0)
+            lib.fmi2EnterInitializationMode(c)
+            lib.fmi2ExitInitializationMode(c)
         for _ in range(30):
             n = int(rng.integers(0, 4))
             vr = vrs(*[int(rng.choice(all_vrs)) for _ in range(n)]) if rng.random() > 0.1 else None
@@ -103,11 +108,13 @@ def test_random_call_sequences_never_crash(unpacked):
             elif choice == 2:
                 status = lib.fmi2ExitInitializationMode(c)
             elif choice == 3:
-                h = float(rng.choice([1e-3, 0.0, -1e-3, 0.05, float("nan")]))
+                h = float(rng.choice([1e-3, 1e-3, 0.0, -1e-3, 0.05, float("nan")]))
                 status = lib.fmi2DoStep(c, t, h, 1)
                 if status == OK:
                     t += h
             elif choice == 4:
+                if rng.random() < 0.5:  # valid inputs with extreme values reach the physics
+                    vr = vrs(*[int(rng.choice(input_vrs)) for _ in range(n)])
                 status = lib.fmi2SetReal(c, vr, n, vals)
             elif choice == 5:
                 out = (C.c_double * max(n, 1))()
@@ -154,3 +161,38 @@ def test_dask_bag_sweep_equals_sequential(fmu_path, scheduler):
     print(scheduler, "peaks (deg):", [round(float(np.degrees(p)), 3) for p in swept])
     assert swept == sequential
     assert len(set(sequential)) == len(cases)
+
+
+def test_random_parameters_and_extreme_inputs_never_break_the_physics(unpacked):
+    """A seeded fuzzer of the physics through the ABI: parameters anywhere in their declared
+    ranges, inputs from zero to ±1e300, random step sizes. Every step ends OK or fmi2Discard (the
+    physics could not go on), never Error or Fatal, and no output is ever NaN."""
+    so, md, resources = unpacked
+    lib = Library(so)
+    rng = np.random.default_rng(18571)
+    params = [v for v in md.modelVariables if v.causality == "parameter" and v.type == "Real"]
+    extremes = [0.0, 1.0, -50.0, 1e3, -1e6, 1e300, -1e300]
+    for case in range(150):
+        s = Slave(lib, md, resources, logging_on=False)
+        values = {"pulse": int(rng.integers(0, 3)), "muscleActivity": bool(rng.integers(2)),
+                  "gravityPreload": bool(rng.integers(2))}
+        for v in params:
+            lo, hi = float(v.min), float(v.max)
+            values[v.name] = float(rng.choice([lo, hi, rng.uniform(lo, hi)]))
+        # keep the damping phases ordered so initialization succeeds
+        phases = sorted(values[n] for n in ("damping.tOn", "damping.tPeak", "damping.tHold", "damping.tOff"))
+        for n, x in zip(("damping.tOn", "damping.tPeak", "damping.tHold", "damping.tOff"), phases):
+            values[n] = x
+        s.start(values)
+        t = 0.0
+        for _ in range(8):
+            for name in ("T1.ax", "T1.az", "T1.alpha"):
+                assert s.set(name, float(rng.choice(extremes))) == OK
+            h = float(rng.choice([1e-4, 1e-3, 1e-2]))
+            status = s.step(t, h)
+            assert status in (OK, DISCARD), (case, values, status, s.log_text()[-300:])
+            assert not any(np.isnan(s.outputs())), (case, values)
+            if status == DISCARD:
+                break
+            t += h
+        s.free()

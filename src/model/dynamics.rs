@@ -185,10 +185,13 @@ pub fn forward_dynamics(
     gravity: Vector2<f64>,
 ) -> (JointVector, Loads) {
     let bias = inverse_dynamics(geom, cfg, base, &JointVector::zeros(), gravity);
-    let m = mass_matrix(geom, cfg);
-    // M is symmetric positive definite for any posture: the chain has positive masses and inertias.
-    let chol = m.cholesky().expect("joint-space mass matrix is positive definite");
-    (chol.solve(&(torque - bias.torque)), bias)
+    // M is symmetric positive definite for any finite posture (positive masses and inertias); only a
+    // non-finite state breaks the factorization, and NaN accelerations let the integrator reject it.
+    let qdd = match mass_matrix(geom, cfg).cholesky() {
+        Some(chol) => chol.solve(&(torque - bias.torque)),
+        None => JointVector::repeat(f64::NAN),
+    };
+    (qdd, bias)
 }
 
 /// Acceleration of the upper joint of the top neck segment (the OC) for joint accelerations
@@ -250,6 +253,18 @@ mod tests {
                 assert!((col[i] - m[(i, j)]).abs() < 1e-14, "M[{i},{j}]");
             }
         }
+    }
+
+    /// A non-finite state gives NaN accelerations for the integrator to reject, never a panic.
+    #[test]
+    fn non_finite_states_give_nan_not_a_panic() {
+        let geom = Geometry::himmetoglu2007();
+        let q = JointVector::repeat(f64::INFINITY);
+        let z = JointVector::zeros();
+        let base = BaseMotion::default();
+        let cfg = Configuration::new(&geom, &base, &q, &z);
+        let (qdd, _) = forward_dynamics(&geom, &cfg, &base, &z, Vector2::zeros());
+        assert!(qdd.iter().all(|v| v.is_nan()));
     }
 
     /// A chain at rest on a static base under gravity needs, at its lowest joint, the moment of the
