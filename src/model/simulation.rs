@@ -255,10 +255,6 @@ impl HeadNeck {
         }
     }
 
-    pub fn geometry(&self) -> &Geometry {
-        &self.geometry
-    }
-
     /// Puts the model in its initial posture at `start_time`: checks the parameters, computes the
     /// gravity preload (static equilibrium of the initial posture) and the outputs at the start.
     pub fn initialize(&mut self, start_time: f64, tolerance: f64) -> Result<(), String> {
