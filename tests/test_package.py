@@ -99,3 +99,28 @@ def test_library_build_is_reproducible(tmp_path):
     first = (ROOT / "target" / "release" / "libheadneck.so").read_bytes()
     print("library sha256:", hashlib.sha256(first).hexdigest(), hashlib.sha256(again).hexdigest())
     assert again == first
+
+
+def test_root_attributes_and_capability_flags(fmu_path):
+    import re
+    import xml.etree.ElementTree as ET
+    with zipfile.ZipFile(fmu_path) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    a = root.attrib
+    assert a["fmiVersion"] == "2.0" and a["variableNamingConvention"] == "structured"
+    for name in ("modelName", "guid", "description", "author", "version", "copyright", "license", "generationTool"):
+        assert a.get(name), name
+    assert re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", a["generationDateAndTime"])
+    cs = root.find("CoSimulation").attrib
+    assert cs["modelIdentifier"] == "HeadNeck"
+    for flag in ("canHandleVariableCommunicationStepSize", "canGetAndSetFMUstate", "canSerializeFMUstate",
+                 "canNotUseMemoryManagementFunctions", "canInterpolateInputs"):
+        assert cs[flag] == "true", flag
+    for flag in ("canBeInstantiatedOnlyOncePerProcess", "needsExecutionTool", "providesDirectionalDerivative",
+                 "canRunAsynchronuously"):
+        assert cs[flag] == "false", flag
+    assert cs["maxOutputDerivativeOrder"] == "0"
+    categories = [c.attrib["name"] for c in root.find("LogCategories")]
+    assert {"logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal", "logAll", "logEvents"} == set(categories)
+    exp = root.find("DefaultExperiment").attrib
+    assert float(exp["startTime"]) == 0.0 and float(exp["stopTime"]) == 0.3

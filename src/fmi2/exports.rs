@@ -507,15 +507,17 @@ pub extern "C" fn fmi2CancelStep(c: Fmi2Component) -> c_int {
     dispatch(c, "fmi2CancelStep", Function::CancelStep, |_| Ok(Status::Ok))
 }
 
+/// The status kinds this FMU does not provide answer fmi2Discard (spec 4.2.3).
+fn not_provided(name: &str, kind: c_int) -> super::instance::Failure {
+    super::instance::Failure {
+        status: Status::Discard,
+        message: format!("{name}: status kind {kind} is not provided (steps are synchronous)"),
+    }
+}
+
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, value: *mut c_int) -> c_int {
-    dispatch(c, "fmi2GetStatus", Function::GetStatus, |_| {
-        let _ = value;
-        Err(super::instance::Failure {
-            status: Status::Discard,
-            message: format!("fmi2GetStatus: status kind {kind} is not provided (steps are synchronous)"),
-        })
-    })
+pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, _value: *mut c_int) -> c_int {
+    dispatch(c, "fmi2GetStatus", Function::GetStatus, |_| Err(not_provided("fmi2GetStatus", kind)))
 }
 
 #[unsafe(no_mangle)]
@@ -529,12 +531,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value:
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: c_int, _value: *mut c_int) -> c_int {
-    dispatch(c, "fmi2GetIntegerStatus", Function::GetStatus, |_| {
-        Err(super::instance::Failure {
-            status: Status::Discard,
-            message: format!("fmi2GetIntegerStatus: status kind {kind} is not provided"),
-        })
-    })
+    dispatch(c, "fmi2GetIntegerStatus", Function::GetStatus, |_| Err(not_provided("fmi2GetIntegerStatus", kind)))
 }
 
 #[unsafe(no_mangle)]
@@ -548,12 +545,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, val
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, _value: *mut Fmi2String) -> c_int {
-    dispatch(c, "fmi2GetStringStatus", Function::GetStatus, |_| {
-        Err(super::instance::Failure {
-            status: Status::Discard,
-            message: format!("fmi2GetStringStatus: status kind {kind} is not provided (steps are synchronous)"),
-        })
-    })
+    dispatch(c, "fmi2GetStringStatus", Function::GetStatus, |_| Err(not_provided("fmi2GetStringStatus", kind)))
 }
 
 #[cfg(test)]
