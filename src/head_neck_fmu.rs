@@ -7,9 +7,9 @@ use crate::fmi2::description::Description;
 use crate::fmi2::model::{FmuModel, StepRefused};
 use crate::model::pulses::PulseLibrary;
 use crate::model::simulation::DEFAULT_TOLERANCE;
-use crate::model::{HeadNeck, T1Input};
+use crate::model::HeadNeck;
 use crate::snapshot::{FieldVisitor, Snapshot};
-use crate::variables::DESCRIPTION;
+use crate::variables::{input_index, DESCRIPTION};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct HeadNeckFmu {
@@ -50,12 +50,7 @@ impl FmuModel for HeadNeckFmu {
     }
 
     fn set_input_derivative(&mut self, value_reference: u32, derivative: f64) -> Result<(), String> {
-        let index = match value_reference {
-            1 => T1Input::AX,
-            2 => T1Input::AZ,
-            3 => T1Input::ALPHA,
-            vr => return Err(format!("value reference {vr} is not an input")),
-        };
+        let index = input_index(value_reference).ok_or_else(|| format!("value reference {value_reference} is not an input"))?;
         self.sim.set_input_slope(index, derivative);
         Ok(())
     }

@@ -104,7 +104,17 @@ const fn flag(
     }
 }
 
-const fn input(name: &'static str, vr: u32, declared_type: &'static str, description: &'static str, index: usize) -> ScalarVariable<HeadNeckFmu> {
+/// The inputs' value references and their index in `T1Input`: the one map both the table rows
+/// and the input-derivative setter use.
+pub const INPUTS: [(u32, usize); 3] = [(1, T1Input::AX), (2, T1Input::AZ), (3, T1Input::ALPHA)];
+
+/// The `T1Input` index of an input value reference.
+pub fn input_index(vr: u32) -> Option<usize> {
+    INPUTS.iter().find(|&&(v, _)| v == vr).map(|&(_, i)| i)
+}
+
+const fn input(name: &'static str, slot: usize, declared_type: &'static str, description: &'static str) -> ScalarVariable<HeadNeckFmu> {
+    let (vr, index) = INPUTS[slot];
     // One getter/setter pair per input index; the table rows only choose the index.
     const fn access(index: usize) -> Access<HeadNeckFmu> {
         match index {
@@ -175,9 +185,9 @@ pub static VARIABLES: [ScalarVariable<HeadNeckFmu>; 66] = [
         access: Access::Real { get: |m| m.sim.time(), set: None },
     },
     // Inputs: T1 driving, added to the built-in pulse.
-    input("T1.ax", 1, "Acceleration", "T1 origin linear acceleration along the sled x axis (anterior +), added to the built-in pulse", T1Input::AX),
-    input("T1.az", 2, "Acceleration", "T1 origin linear acceleration along the sled z axis (up +)", T1Input::AZ),
-    input("T1.alpha", 3, "AngularAcceleration", "T1 angular acceleration relative to the sled, extension + (rearward rotation, nose up)", T1Input::ALPHA),
+    input("T1.ax", 0, "Acceleration", "T1 origin linear acceleration along the sled x axis (anterior +), added to the built-in pulse"),
+    input("T1.az", 1, "Acceleration", "T1 origin linear acceleration along the sled z axis (up +)"),
+    input("T1.alpha", 2, "AngularAcceleration", "T1 angular acceleration relative to the sled, extension + (rearward rotation, nose up)"),
     // Parameters.
     parameter("stiffness.scale", 100, None, 0.0, 10.0, "Scale s on the joint stiffness curve (the paper's 0.75 for volunteers)",
         |m| m.sim.params.stiffness.scale, |m, v| m.sim.params.stiffness.scale = v),

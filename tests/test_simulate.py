@@ -38,12 +38,8 @@ def test_default_experiment_is_a_real_rear_impact(default_run):
 
 
 def stemper_input(fmu_path):
-    """The built-in 2.58 m/s pulse as an fmpy input table; its drop to zero after the last sample is
-    an event (a repeated time)."""
-    t, a = tools.read_pulse(tools.ROOT / "data" / "stemper2004" / "T1_x_accel_2p58ms.csv")
-    t = np.concatenate([t, [t[-1], 0.3]])
-    a = np.concatenate([a, [0.0, 0.0]])
-    return tools.input_signal(t, ax=a)
+    """The built-in 2.58 m/s pulse as an fmpy input table."""
+    return tools.pulse_input(tools.ROOT / "data" / "stemper2004" / "T1_x_accel_2p58ms.csv", 0.3)
 
 
 def test_fmpy_input_run_equals_built_in_pulse(fmu_path, default_run):

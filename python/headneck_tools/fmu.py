@@ -47,6 +47,15 @@ def read_pulse(path):
     return rows[:, 0] * 1e-3, rows[:, 1]
 
 
+def pulse_input(path, stop_time):
+    """A T1 x-acceleration table as an input signal that reproduces the built-in pulse: linear
+    between samples, dropping to zero after the last one (a repeated time is a jump)."""
+    t, a = read_pulse(path)
+    t = np.concatenate([t, [t[-1], max(stop_time, t[-1])]])
+    a = np.concatenate([a, [0.0, 0.0]])
+    return input_signal(t, ax=a)
+
+
 def simulate_driven(signal, fmu=FMU_PATH, step=1e-3, stop_time=0.3, start_values=None, input_derivatives=True):
     """A minimal co-simulation master: at every communication point it sets T1.ax/az/alpha from
     `signal` (linear interpolation) and, with `input_derivatives`, their slopes over the coming

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from . import corridors as corridor_files
-from .fmu import FMU_PATH, ROOT, input_signal, read_pulse, simulate, simulate_driven
+from .fmu import FMU_PATH, ROOT, pulse_input, simulate, simulate_driven
 
 # Corridor quantity -> (FMU output, factor from SI to the corridor's unit, label).
 CHANNELS = {
@@ -40,9 +40,7 @@ def run(pulse, start_values, fmu=FMU_PATH, stop_time=0.15):
     if isinstance(pulse, int):
         r = simulate(fmu, start_values=dict(start_values, pulse=pulse), stop_time=stop_time, output_interval=ISO_DT)
     else:
-        t, a = read_pulse(pulse)
-        t, a = np.concatenate([t, [t[-1], max(stop_time, t[-1])]]), np.concatenate([a, [0.0, 0.0]])
-        r = simulate_driven(input_signal(t, ax=a), fmu=fmu, step=ISO_DT, stop_time=stop_time,
+        r = simulate_driven(pulse_input(pulse, stop_time), fmu=fmu, step=ISO_DT, stop_time=stop_time,
                             start_values=dict(start_values, pulse=0))
     return {"time": r["time"], **{q: r[name] * k for q, (name, k, _) in CHANNELS.items()}}
 

@@ -320,7 +320,14 @@ impl<M: FmuModel> Instance<M> {
                 _ => "a local variable",
             }))
         } else {
-            Err(format!("'{}' is a {:?} parameter and cannot be set in state {}", v.name, v.variability, mode_name(self.core.mode)).replace("Fixed", "fixed"))
+            let variability = match v.variability {
+                Variability::Constant => "constant",
+                Variability::Fixed => "fixed",
+                Variability::Tunable => "tunable",
+                Variability::Discrete => "discrete",
+                Variability::Continuous => "continuous",
+            };
+            Err(format!("'{}' is a {variability} parameter and cannot be set in state {}", v.name, mode_name(self.core.mode)))
         }
     }
 

@@ -277,7 +277,7 @@ impl HeadNeck {
         self.preload = if self.params.gravity_preload { self.static_gravity_torques() } else { JointVector::zeros() };
         self.derivative = self.equations().derivative(start_time, &self.state);
         let out = self.equations().outputs(start_time, &self.state, &self.derivative);
-        self.criteria = InjuryCriteria::start(start_time, out.nic, out.upper_neck[0], out.upper_neck[2], self.nic_window_end());
+        self.criteria = InjuryCriteria::start(start_time, out.nic, out.upper_neck[0], out.upper_neck[2], self.params.nic_window);
         self.outputs = self.with_criteria(out);
         Ok(())
     }
@@ -293,10 +293,6 @@ impl HeadNeck {
     fn gravity_vector(&self) -> Vector2<f64> {
         let (s, c) = self.params.sled_pitch.sin_cos();
         -self.params.gravity * Vector2::new(s, c)
-    }
-
-    fn nic_window_end(&self) -> f64 {
-        self.params.nic_window
     }
 
     fn equations(&self) -> Equations<'_> {
@@ -366,7 +362,7 @@ impl HeadNeck {
         if self.params.damping.muscle_activity {
             self.params.damping.kinks().into_iter().for_each(&mut consider);
         }
-        consider(self.nic_window_end());
+        consider(self.params.nic_window);
         next
     }
 
@@ -375,7 +371,7 @@ impl HeadNeck {
         let local = self.tolerance * LOCAL_ERROR_FRACTION;
         let tol = Tolerance { relative: local, absolute: local * nominal_magnitudes() };
         let limit = self.params.joint_angle_limit;
-        let window_end = self.nic_window_end();
+        let window_end = self.params.nic_window;
         let mut t = self.time;
         let mut y = self.state;
         let mut integrator = self.integrator;
