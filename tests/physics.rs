@@ -186,6 +186,39 @@ fn communication_step_does_not_change_the_outputs() {
     }
 }
 
+/// The next communication step starts from the last step's end point, its derivative and loads
+/// as computed there, not recomputed: bitwise the same run as one that sets (and restores) an
+/// input at every communication point, which makes the model evaluate the point afresh. An
+/// input set to the value it already has changes nothing, and a changed input is honoured.
+#[test]
+fn reusing_the_last_point_is_bitwise_a_fresh_evaluation() {
+    let mut r = default_case(1e-6);
+    let reused = run(&mut r, 1e-3, 0.3);
+    let mut m = default_case(1e-6);
+    let mut fresh = vec![(m.time(), *m.outputs())];
+    for i in 1..=300 {
+        m.set_input(Inputs::AX, 1.0);
+        m.set_input(Inputs::AX, 0.0);
+        m.set_input(Inputs::AZ, 0.0);
+        m.advance_to(i as f64 * 1e-3).unwrap();
+        fresh.push((m.time(), *m.outputs()));
+    }
+    let differing = reused.iter().zip(&fresh).filter(|(a, b)| a != b).count();
+    println!("communication points with any output differing between reuse and fresh evaluation: {differing} of {}", reused.len());
+    assert_eq!(differing, 0);
+    assert_eq!(m.state(), r.state());
+    // A changed input takes effect at once: f at the current point is that of a fresh copy of the
+    // model (a clone keeps no last point).
+    let mut pushed = default_case(1e-6);
+    pushed.advance_to(0.05).unwrap();
+    let (t, y) = (pushed.time(), *pushed.state());
+    let unchanged = pushed.derivative_at(t, &y);
+    pushed.set_input(Inputs::AX, 50.0);
+    let changed = pushed.derivative_at(t, &y);
+    assert_eq!(changed, pushed.clone().derivative_at(t, &y));
+    assert!(changed != unchanged);
+}
+
 /// Feeding the Stemper table through the T1.ax input, piecewise linear with first-order input
 /// derivatives at its samples, reproduces the built-in pulse.
 #[test]

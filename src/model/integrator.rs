@@ -110,13 +110,15 @@ impl Dopri5 {
         F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
         A: FnMut(f64, &SVector<f64, N>, &SVector<f64, N>) -> bool,
     {
-        drive(&mut self.next_step, self.max_step, 0.2, t, y, dydt, t_end, |t, y, dydt, h, _| step(f, t, y, dydt, h, tol), accepted)
+        drive(&mut self.next_step, self.max_step, 0.2, t, y, dydt, t_end, |t, y, dydt, h, t_new, _| step(f, t, y, dydt, h, t_new, tol), accepted)
     }
 }
 
 /// The step-size control both integrators share: from (t, y) with derivative `dydt` exactly to
-/// `t_end`, trying steps with `try_step(t, y, dydt, h, first_try)` → (y_new, dydt_new, err), where
-/// `first_try` is false after a rejection from the same point; step factor 0.9·err^(−exponent),
+/// `t_end`, trying steps with `try_step(t, y, dydt, h, t_new, first_try)` → (y_new, dydt_new, err),
+/// where `t_new` is the time the step ends at (t + h, or exactly `t_end` for the step landing
+/// there: dydt_new belongs to that time) and `first_try` is false after a rejection from the same
+/// point; step factor 0.9·err^(−exponent),
 /// limited to [0.2, 5], no growth right after a rejection; `accepted` as in the integrators.
 #[allow(clippy::too_many_arguments)]
 pub fn drive<const N: usize, S, A>(
@@ -131,7 +133,7 @@ pub fn drive<const N: usize, S, A>(
     mut accepted: A,
 ) -> Result<(), IntegrationFailure>
 where
-    S: FnMut(f64, &SVector<f64, N>, &SVector<f64, N>, f64, bool) -> (SVector<f64, N>, SVector<f64, N>, f64),
+    S: FnMut(f64, &SVector<f64, N>, &SVector<f64, N>, f64, f64, bool) -> (SVector<f64, N>, SVector<f64, N>, f64),
     A: FnMut(f64, &SVector<f64, N>, &SVector<f64, N>) -> bool,
 {
     let mut rejected_last = false;
@@ -142,9 +144,10 @@ where
         // Land exactly on t_end; stretch a little rather than leave a sliver behind.
         let last = proposal >= remaining * (1.0 - 1e-12) || remaining - proposal < min_step;
         let h = if last { remaining } else { proposal };
-        let (y_new, dydt_new, err) = try_step(*t, y, dydt, h, !rejected_last);
+        let t_new = if last { t_end } else { *t + h };
+        let (y_new, dydt_new, err) = try_step(*t, y, dydt, h, t_new, !rejected_last);
         if err <= 1.0 {
-            *t = if last { t_end } else { *t + h };
+            *t = t_new;
             *y = y_new;
             *dydt = dydt_new;
             let go_on = accepted(*t, y, dydt);
@@ -177,14 +180,15 @@ where
     Ok(())
 }
 
-/// One Dormand–Prince step of size h: the 5th-order solution, its derivative (FSAL) and the
-/// scaled error norm (NaN or Inf when the derivative was not finite).
+/// One Dormand–Prince step of size h, ending at `t_new`: the 5th-order solution, its derivative
+/// (FSAL) and the scaled error norm (NaN or Inf when the derivative was not finite).
 fn step<const N: usize, F>(
     f: &mut F,
     t: f64,
     y: &SVector<f64, N>,
     k1: &SVector<f64, N>,
     h: f64,
+    t_new: f64,
     tol: &Tolerance<N>,
 ) -> (SVector<f64, N>, SVector<f64, N>, f64)
 where
@@ -194,9 +198,9 @@ where
     let k3 = f(t + C3 * h, &(y + h * (A31 * k1 + A32 * k2)));
     let k4 = f(t + C4 * h, &(y + h * (A41 * k1 + A42 * k2 + A43 * k3)));
     let k5 = f(t + C5 * h, &(y + h * (A51 * k1 + A52 * k2 + A53 * k3 + A54 * k4)));
-    let k6 = f(t + h, &(y + h * (A61 * k1 + A62 * k2 + A63 * k3 + A64 * k4 + A65 * k5)));
+    let k6 = f(t_new, &(y + h * (A61 * k1 + A62 * k2 + A63 * k3 + A64 * k4 + A65 * k5)));
     let y_new = y + h * (B1 * k1 + B3 * k3 + B4 * k4 + B5 * k5 + B6 * k6);
-    let k7 = f(t + h, &y_new);
+    let k7 = f(t_new, &y_new);
     let e = h * (E1 * k1 + E3 * k3 + E4 * k4 + E5 * k5 + E6 * k6 + E7 * k7);
     (y_new, k7, error_norm(tol, y, &y_new, &e, &k7))
 }

@@ -36,6 +36,14 @@ impl<const N: usize> LinearInputs<N> {
         self.slope[index] = slope;
     }
 
+    /// Whether `other` gives bitwise the same inputs at every time (a value set again to what it
+    /// was changes nothing).
+    pub fn same_as(&self, other: &Self) -> bool {
+        let bits = |a: &[f64; N], b: &[f64; N]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        let held = self.slope.iter().all(|&s| s == 0.0);
+        bits(&self.value, &other.value) && bits(&self.slope, &other.slope) && (held || self.since.to_bits() == other.since.to_bits())
+    }
+
     /// Moves the reference time to `now`, keeping the values there.
     fn rebase(&mut self, now: f64) {
         if self.since != now {

@@ -151,18 +151,18 @@ impl Ros34pw2 {
     {
         // The stiff Jacobian is taken at the start of each step and kept over rejected retries.
         let mut lin: Option<L> = None;
-        drive(&mut self.next_step, self.max_step, EXPONENT, t, y, dydt, t_end, |t, y, dydt, h, first_try| {
+        drive(&mut self.next_step, self.max_step, EXPONENT, t, y, dydt, t_end, |t, y, dydt, h, t_new, first_try| {
             if first_try {
                 lin = None;
             }
             let l = lin.get_or_insert_with(|| linearize(t, y));
-            step(f, l, t, y, dydt, h, tol)
+            step(f, l, t, y, dydt, h, t_new, tol)
         }, accepted)
     }
 }
 
-/// One ROS34PW2 step of size h from (t, y) with f(t, y) = `f0`: the 3rd-order solution, f at it,
-/// and the scaled error norm (NaN when anything was not finite or g·I − J not factorizable).
+/// One ROS34PW2 step of size h from (t, y) with f(t, y) = `f0`, ending at `t_new`: the 3rd-order
+/// solution, f at it, and the scaled error norm (NaN when anything was not finite or g·I − J not factorizable).
 fn step<const N: usize, F, L>(
     f: &mut F,
     lin: &mut L,
@@ -170,6 +170,7 @@ fn step<const N: usize, F, L>(
     y: &SVector<f64, N>,
     f0: &SVector<f64, N>,
     h: f64,
+    t_new: f64,
     tol: &Tolerance<N>,
 ) -> (SVector<f64, N>, SVector<f64, N>, f64)
 where
@@ -200,7 +201,7 @@ where
         y_new += co.m[i] * u[i];
         e += co.e[i] * u[i];
     }
-    let f_new = f(t + h, &y_new);
+    let f_new = f(t_new, &y_new);
     let err = error_norm(tol, y, &y_new, &e, &f_new);
     (y_new, f_new, err)
 }

@@ -141,10 +141,40 @@ struct Equations<'a> {
     preload: &'a JointVector,
     tone: &'a MassMatrix,
     stiffness_weight: &'a JointVector,
-    /// The last point f was evaluated at: the integrator linearizes and samples the criteria
-    /// exactly there (f at a step's end is the next step's start), so both reuse its
-    /// configuration and mass matrix instead of recomputing the same numbers.
-    last: RefCell<Option<ChainState>>,
+    last: &'a ChainCache,
+}
+
+/// The last point f was evaluated at, kept by the model between calls: the integrator
+/// linearizes, samples the criteria and the next communication step starts exactly there (f at
+/// a step's end is the next step's start), so each reuses its configuration, mass matrix,
+/// derivative and loads instead of recomputing the same numbers. Keyed bitwise by (t, y);
+/// cleared when what else f depends on changes (inputs, parameters at initialization, a restored
+/// state). A cache is not part of the model's value: it compares equal and clones empty.
+#[derive(Default)]
+struct ChainCache(RefCell<Option<ChainState>>);
+
+impl ChainCache {
+    fn clear(&self) {
+        *self.0.borrow_mut() = None;
+    }
+}
+
+impl Clone for ChainCache {
+    fn clone(&self) -> Self {
+        ChainCache::default()
+    }
+}
+
+impl PartialEq for ChainCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for ChainCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ChainCache")
+    }
 }
 
 /// The chain's configuration, applied torques and mass matrix at one point (t, y).
@@ -160,6 +190,9 @@ struct ChainState {
     spring: JointVector,
     mass: MassMatrix,
     contact: HeadForce,
+    /// f(t, y) and the loads at this point, once computed.
+    derivative: Option<State>,
+    loads: Option<Loads>,
 }
 
 /// Bitwise equality (not ==, which equates −0 and 0 and never NaN).
@@ -204,9 +237,9 @@ impl Equations<'_> {
     }
 
     /// `use_it` of the chain at (t, y): the last evaluation's when it was at this very point.
-    /// Lent in place, not copied (it is a kilobyte and a half).
-    fn with_chain<R>(&self, t: f64, y: &State, use_it: impl FnOnce(&ChainState) -> R) -> R {
-        let mut last = self.last.borrow_mut();
+    /// Lent in place, not copied (it is a few kilobytes).
+    fn with_chain<R>(&self, t: f64, y: &State, use_it: impl FnOnce(&mut ChainState) -> R) -> R {
+        let mut last = self.last.0.borrow_mut();
         if last.as_ref().is_some_and(|e| !same_point(t, y, e)) {
             *last = None;
         }
@@ -217,13 +250,22 @@ impl Equations<'_> {
             let cfg = Configuration::new(self.geom, &base, &q, &qd);
             let (torque, spring) = self.joint_torques(t, y);
             let contact = HeadForce::new(&cfg, &self.params.contact, self.input.contact_force(t));
-            ChainState { t, y: *y, cfg, base, torque, spring, mass: mass_matrix(self.geom, &cfg), contact }
+            let mass = mass_matrix(self.geom, &cfg);
+            ChainState { t, y: *y, cfg, base, torque, spring, mass, contact, derivative: None, loads: None }
         });
         use_it(e)
     }
 
     fn derivative(&self, t: f64, y: &State) -> State {
-        self.with_chain(t, y, |e| self.derivative_of(e, y))
+        self.with_chain(t, y, |e| self.derivative_in(e))
+    }
+
+    /// f at the chain's point, computed once.
+    fn derivative_in(&self, e: &mut ChainState) -> State {
+        match e.derivative {
+            Some(d) => d,
+            None => *e.derivative.insert(self.derivative_of(e, &e.y)),
+        }
     }
 
     fn derivative_of(&self, e: &ChainState, y: &State) -> State {
@@ -266,21 +308,28 @@ impl Equations<'_> {
         ChainLinearization::new(e.mass, stiffness, damping.coefficient(t), qd * damping.rate(t), QD)
     }
 
-    /// `use_it` of the chain and its loads at (t, y) with its derivative `dydt` (q̈ comes from
-    /// there, so the forward dynamics is not solved twice).
-    fn with_loads<R>(&self, t: f64, y: &State, dydt: &State, use_it: impl FnOnce(&ChainState, &Loads) -> R) -> R {
+    /// `use_it` of the chain, its derivative and its loads at (t, y), each computed once (q̈ of
+    /// the loads comes from the derivative, so the forward dynamics is not solved twice).
+    fn with_loads<R>(&self, t: f64, y: &State, use_it: impl FnOnce(&ChainState, &State, &Loads) -> R) -> R {
         self.with_chain(t, y, |e| {
-            let qdd = dydt.fixed_rows::<N_BODIES>(QD).into_owned();
-            let mut loads = inverse_dynamics(self.geom, &e.cfg, &e.base, &qdd, self.gravity);
-            e.contact.apply_to_loads(&e.cfg, &mut loads);
-            use_it(e, &loads)
+            let dydt = self.derivative_in(e);
+            let loads = match e.loads {
+                Some(l) => l,
+                None => {
+                    let qdd = dydt.fixed_rows::<N_BODIES>(QD).into_owned();
+                    let mut loads = inverse_dynamics(self.geom, &e.cfg, &e.base, &qdd, self.gravity);
+                    e.contact.apply_to_loads(&e.cfg, &mut loads);
+                    *e.loads.insert(loads)
+                }
+            };
+            use_it(e, &dydt, &loads)
         })
     }
 
     /// The criteria's inputs at an accepted point: the same numbers as in [`Self::outputs`],
     /// without the rest of them.
-    fn criteria_sample(&self, t: f64, y: &State, dydt: &State) -> CriteriaSample {
-        self.with_loads(t, y, dydt, |e, loads| Self::criteria_sample_of(e, loads, y, dydt))
+    fn criteria_sample(&self, t: f64, y: &State) -> CriteriaSample {
+        self.with_loads(t, y, |e, dydt, loads| Self::criteria_sample_of(e, loads, y, dydt))
     }
 
     fn criteria_sample_of(e: &ChainState, loads: &Loads, y: &State, dydt: &State) -> CriteriaSample {
@@ -292,10 +341,9 @@ impl Equations<'_> {
         }
     }
 
-    /// Interface outputs at (t, y) with its derivative `dydt`; the criteria maxima are filled in
-    /// by the caller.
-    fn outputs(&self, t: f64, y: &State, dydt: &State) -> Outputs {
-        self.with_loads(t, y, dydt, |e, loads| self.outputs_of(e, loads, t, y, dydt))
+    /// Interface outputs at (t, y); the criteria maxima are filled in by the caller.
+    fn outputs(&self, t: f64, y: &State) -> Outputs {
+        self.with_loads(t, y, |e, dydt, loads| self.outputs_of(e, loads, t, y, dydt))
     }
 
     fn outputs_of(&self, e: &ChainState, loads: &Loads, t: f64, y: &State, dydt: &State) -> Outputs {
@@ -416,6 +464,7 @@ pub struct HeadNeck {
     warning: Option<String>,
     input: Inputs,
     outputs: Outputs,
+    last_point: ChainCache,
 }
 
 impl HeadNeck {
@@ -440,6 +489,7 @@ impl HeadNeck {
             warning: None,
             input: Inputs::default(),
             outputs: Outputs::default(),
+            last_point: ChainCache::default(),
         }
     }
 
@@ -475,9 +525,10 @@ impl HeadNeck {
         };
         self.rom_exceeded = false;
         self.warning = None;
+        self.last_point.clear();
         let eq = self.equations();
         let derivative = eq.derivative(start_time, &self.state);
-        let out = eq.outputs(start_time, &self.state, &derivative);
+        let out = eq.outputs(start_time, &self.state);
         self.derivative = derivative;
         self.criteria = InjuryCriteria::start(start_time, out.nic, out.upper_neck[0], out.upper_neck[2], self.params.nic_window);
         self.contact_times = ContactTimes::default();
@@ -533,7 +584,7 @@ impl HeadNeck {
             preload: &self.preload,
             tone: &self.tone,
             stiffness_weight: &self.stiffness_weight,
-            last: RefCell::new(None),
+            last: &self.last_point,
         }
     }
 
@@ -568,12 +619,23 @@ impl HeadNeck {
 
     /// Sets one input's value (index Inputs::AX, …) from now on; its slope stays.
     pub fn set_input(&mut self, index: usize, value: f64) {
+        let before = self.input;
         self.input.set_value(self.time, index, value);
+        self.inputs_changed_from(&before);
     }
 
     /// Sets one input's first time derivative from now on.
     pub fn set_input_slope(&mut self, index: usize, slope: f64) {
+        let before = self.input;
         self.input.set_slope(self.time, index, slope);
+        self.inputs_changed_from(&before);
+    }
+
+    /// f depends on the inputs: a point evaluated with other inputs is no longer the last point.
+    fn inputs_changed_from(&self, before: &Inputs) {
+        if !self.input.same_as(before) {
+            self.last_point.clear();
+        }
     }
 
     /// Times in (t, t_end) where the driving has a kink: pulse samples, damping phase changes,
@@ -647,8 +709,8 @@ impl HeadNeck {
         let mut implausible: Option<(f64, usize, f64)> = None;
         let (result, out, dydt) = {
             let eq = self.equations();
-            // The inputs may have changed at this communication point: start from a fresh derivative,
-            // and a contact force set now counts from now.
+            // Inputs set at this communication point cleared the last point: then f is evaluated
+            // afresh here. A contact force set now counts from now.
             let mut dydt = eq.derivative(t, &y);
             watch.take_in_contact(&self.params, eq.input, t);
             let mut f = |t: f64, y: &State| eq.derivative(t, y);
@@ -656,8 +718,8 @@ impl HeadNeck {
             let mut result = Ok(());
             while t < t_end && result.is_ok() && implausible.is_none() {
                 let stop = self.next_breakpoint(t, t_end);
-                let observer = |ts: f64, ys: &State, dys: &State| {
-                    implausible = watch.take_in(&self.params, eq.input, ts, ys, &eq.criteria_sample(ts, ys, dys));
+                let observer = |ts: f64, ys: &State, _: &State| {
+                    implausible = watch.take_in(&self.params, eq.input, ts, ys, &eq.criteria_sample(ts, ys));
                     implausible.is_none()
                 };
                 result = if self.explicit_reference {
@@ -673,7 +735,7 @@ impl HeadNeck {
                 t = t_end;
             }
             // Once per call, at the last accepted point (the chain state f computed there).
-            (result, eq.outputs(t, &y, &dydt), dydt)
+            (result, eq.outputs(t, &y), dydt)
         };
         self.derivative = dydt;
         self.time = t;
@@ -792,6 +854,8 @@ impl Snapshot for Outputs {
 /// Everything that evolves, so a restored model continues bitwise as the original would.
 impl Snapshot for HeadNeck {
     fn visit(&mut self, v: &mut dyn FieldVisitor) {
+        // A restored state is a different point (and maybe different inputs).
+        self.last_point.clear();
         self.params.visit(v);
         v.real(&mut self.time);
         v.reals(self.state.as_mut_slice());

@@ -88,7 +88,7 @@ impl HeadNeck {
     pub fn evaluate(&mut self) {
         let eq = self.equations();
         let derivative = eq.derivative(self.time, &self.state);
-        let out = eq.outputs(self.time, &self.state, &derivative);
+        let out = eq.outputs(self.time, &self.state);
         self.derivative = derivative;
         self.outputs = self.with_criteria(out);
     }
