@@ -221,6 +221,8 @@ pub struct Description<M: 'static> {
     /// derivatives.
     pub variables: &'static [ScalarVariable<M>],
     all: OnceLock<Vec<ScalarVariable<M>>>,
+    /// Hashing the whole XML took most of fmi2Instantiate's time: done once per process.
+    guid: OnceLock<String>,
 }
 
 impl<M> Description<M> {
@@ -230,7 +232,7 @@ impl<M> Description<M> {
         types: &'static [TypeDefinition],
         variables: &'static [ScalarVariable<M>],
     ) -> Self {
-        Description { info, units, types, variables, all: OnceLock::new() }
+        Description { info, units, types, variables, all: OnceLock::new(), guid: OnceLock::new() }
     }
 }
 
@@ -277,12 +279,17 @@ impl<M: ContinuousModel> Description<M> {
     }
 
     /// The GUID: a hash of the description itself, so any change to it gives a new GUID.
+    /// `defaults` is the model at its defaults (the start values are part of the description).
     pub fn guid(&self, defaults: &M) -> String {
-        let xml = self.xml_with_guid(defaults, "");
-        let h1 = fnv1a64(xml.as_bytes(), 0xcbf2_9ce4_8422_2325);
-        let h2 = fnv1a64(xml.as_bytes(), 0x6c62_272e_07bb_0142);
-        let hex = format!("{h1:016x}{h2:016x}");
-        format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+        self.guid
+            .get_or_init(|| {
+                let xml = self.xml_with_guid(defaults, "");
+                let h1 = fnv1a64(xml.as_bytes(), 0xcbf2_9ce4_8422_2325);
+                let h2 = fnv1a64(xml.as_bytes(), 0x6c62_272e_07bb_0142);
+                let hex = format!("{h1:016x}{h2:016x}");
+                format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+            })
+            .clone()
     }
 
     /// modelDescription.xml; start values are read from `defaults`, the model at its defaults.
