@@ -13,15 +13,15 @@
 //! default 101). Medians; every figure comes from the same run.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::ffi::{c_char, c_int, c_void, CString};
-use std::path::Path;
+use std::ffi::CString;
 use std::sync::atomic::{AtomicIsize, AtomicUsize, Ordering};
 use std::time::Instant;
 
-use headneck::fmi2::model::FmuModel;
 use headneck::model::pulses::PulseLibrary;
 use headneck::model::HeadNeck;
-use headneck::variables::DESCRIPTION;
+
+mod abi;
+use abi::{root, Abi};
 
 // The exported functions linked into this binary, as in the FMU's leaf crate.
 headneck::export_fmi2!(headneck::head_neck_fmu::HeadNeckFmu);
@@ -54,10 +54,6 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
 /// The default case on the physics API; returns (wall time s, internal steps are not exposed:
 /// the count of accepted steps comes from the observer-free API as time / mean step).
 fn physics_run(pulses: &PulseLibrary, explicit: bool) -> f64 {
@@ -73,78 +69,11 @@ fn physics_run(pulses: &PulseLibrary, explicit: bool) -> f64 {
     t
 }
 
-type Instantiate = unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const c_void, c_int, c_int) -> *mut c_void;
-type Setup = unsafe extern "C" fn(*mut c_void, c_int, f64, f64, c_int, f64) -> c_int;
-type Mode = unsafe extern "C" fn(*mut c_void) -> c_int;
-type DoStep = unsafe extern "C" fn(*mut c_void, f64, f64, c_int) -> c_int;
-type GetReal = unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut f64) -> c_int;
-type Free = unsafe extern "C" fn(*mut c_void);
-
-/// The FMI functions of one loaded library.
-struct Abi {
-    instantiate: Instantiate,
-    setup: Setup,
-    enter: Mode,
-    exit: Mode,
-    do_step: DoStep,
-    get_real: GetReal,
-    terminate: Mode,
-    free: Free,
-}
-
-impl Abi {
-    /// dlopen of the shared library; None (with the reason printed) when it is not built.
-    fn load(path: &Path) -> Option<Abi> {
-        let c = CString::new(path.to_str()?).ok()?;
-        // SAFETY: dlopen/dlsym with valid C strings; symbols are cast to their FMI 2.0 signatures.
-        unsafe {
-            let lib = libc::dlopen(c.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL);
-            if lib.is_null() {
-                println!("C ABI: {} not loadable (run cargo build --release first)", path.display());
-                return None;
-            }
-            let sym = |name: &str| {
-                let n = CString::new(name).unwrap();
-                let p = libc::dlsym(lib, n.as_ptr());
-                assert!(!p.is_null(), "{name} missing");
-                p
-            };
-            Some(Abi {
-                instantiate: std::mem::transmute::<*mut c_void, Instantiate>(sym("fmi2Instantiate")),
-                setup: std::mem::transmute::<*mut c_void, Setup>(sym("fmi2SetupExperiment")),
-                enter: std::mem::transmute::<*mut c_void, Mode>(sym("fmi2EnterInitializationMode")),
-                exit: std::mem::transmute::<*mut c_void, Mode>(sym("fmi2ExitInitializationMode")),
-                do_step: std::mem::transmute::<*mut c_void, DoStep>(sym("fmi2DoStep")),
-                get_real: std::mem::transmute::<*mut c_void, GetReal>(sym("fmi2GetReal")),
-                terminate: std::mem::transmute::<*mut c_void, Mode>(sym("fmi2Terminate")),
-                free: std::mem::transmute::<*mut c_void, Free>(sym("fmi2FreeInstance")),
-            })
-        }
-    }
-
-    /// The default case, instantiate to free, reading head.angleRelT1 after every step; returns
-    /// the wall time, s.
-    fn default_case(&self, guid: &CString, uri: &CString) -> f64 {
-        let vr = 206u32;
-        let mut v = 0.0;
-        let start = Instant::now();
-        // SAFETY: the FMI 2.0 calling sequence with valid arguments; NULL callbacks are accepted.
-        unsafe {
-            let c = (self.instantiate)(c"bench".as_ptr(), 1, guid.as_ptr(), uri.as_ptr(), std::ptr::null(), 0, 0);
-            assert!(!c.is_null());
-            assert_eq!((self.setup)(c, 1, 1e-6, 0.0, 1, STEPS as f64 * H), 0);
-            assert_eq!((self.enter)(c), 0);
-            assert_eq!((self.exit)(c), 0);
-            for i in 0..STEPS {
-                assert!((self.do_step)(c, i as f64 * H, H, 1) <= 1);
-                (self.get_real)(c, &vr, 1, &mut v);
-            }
-            (self.terminate)(c);
-            (self.free)(c);
-        }
-        std::hint::black_box(v);
-        start.elapsed().as_secs_f64()
-    }
+/// The default case through the C ABI, instantiate to free, reading head.angleRelT1 after every
+/// step; returns the wall time, s.
+fn default_case(abi: &Abi, guid: &CString, uri: &CString, head_vr: u32) -> f64 {
+    let mut head = [0.0; STEPS];
+    abi.run(guid, uri, &[], Some(1e-6), &[head_vr], STEPS, H, &mut head).0
 }
 
 fn main() {
@@ -186,11 +115,11 @@ fn main() {
     );
 
     // 3. Through the C ABI of the built library.
-    let guid = CString::new(DESCRIPTION.guid(&headneck::head_neck_fmu::HeadNeckFmu::defaults())).unwrap();
-    let uri = CString::new(format!("file://{}/data/stemper2004", root().display())).unwrap();
+    let (guid, uri) = abi::instance_args();
+    let head_vr = abi::variable("head.angleRelT1").unwrap().0;
     if let Some(abi) = Abi::load(&root().join("target/release/libHeadNeck.so")) {
-        abi.default_case(&guid, &uri);
-        let times: Vec<f64> = (0..runs).map(|_| abi.default_case(&guid, &uri)).collect();
+        default_case(&abi, &guid, &uri, head_vr);
+        let times: Vec<f64> = (0..runs).map(|_| default_case(&abi, &guid, &uri, head_vr)).collect();
         let mut sorted = times.clone();
         sorted.sort_by(f64::total_cmp);
         println!(
@@ -214,13 +143,12 @@ fn main() {
         assert_eq!(fmi2ExitInitializationMode(c), 0);
         let initialized_bytes = LIVE_BYTES.load(Ordering::Relaxed) - before;
         let allocations = ALLOCATIONS.load(Ordering::Relaxed);
-        let vr = 206u32;
         let mut v = 0.0;
         let mut in_get_real = 0;
         for i in 0..STEPS {
             fmi2DoStep(c, i as f64 * H, H, 1);
             let before_get = ALLOCATIONS.load(Ordering::Relaxed);
-            fmi2GetReal(c, &vr, 1, &mut v);
+            fmi2GetReal(c, &head_vr, 1, &mut v);
             in_get_real += ALLOCATIONS.load(Ordering::Relaxed) - before_get;
         }
         let total = ALLOCATIONS.load(Ordering::Relaxed) - allocations;
