@@ -292,6 +292,8 @@ def main():
     tolerances = [1e-3, 1e-6] if args.quick else TOLERANCES
     divisors = [1, 2, 3, 5] if args.quick else DIVISORS
 
+    if not FMU_PATH.exists():
+        sys.exit(f"{FMU_PATH.relative_to(ROOT)} is missing: run scripts/build.sh first")
     cargo("build", "--release", "--quiet", "-p", "HeadNeck")
     cargo("build", "--release", "--quiet", "--example", "bench_peer")
     geom = geometry()
