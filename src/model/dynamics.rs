@@ -201,12 +201,16 @@ pub fn forward_dynamics(
 /// Acceleration of the upper joint of the top neck segment (the OC) for joint accelerations
 /// `qdd`, from the zero-acceleration pass `bias`: each q̈_j adds q̈_j·perp(J_oc − J_j).
 pub fn oc_acceleration(cfg: &Configuration, bias: &Loads, qdd: &JointVector) -> Vector2<f64> {
-    let top = N_BODIES - 1;
-    let mut a = bias.joint_accel[top];
-    for j in 0..top {
-        a += qdd[j] * perp(cfg.joints[top] - cfg.joints[j]);
+    let mut a = bias.joint_accel[N_BODIES - 1];
+    for j in 0..N_BODIES {
+        a += qdd[j] * oc_lever(cfg, j);
     }
     a
+}
+
+/// ∂(OC acceleration)/∂q̈_j: perp(J_oc − J_j) (zero for the head's own joint, the OC itself).
+pub fn oc_lever(cfg: &Configuration, j: usize) -> Vector2<f64> {
+    perp(cfg.joints[N_BODIES - 1] - cfg.joints[j])
 }
 
 /// Kinetic energy of the chain relative to a fixed base, ½ q̇ᵀ M q̇, J.

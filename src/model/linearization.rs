@@ -9,7 +9,12 @@
 //! (non-stiff; the W-method's order does not need them). Eliminating the q block, a solve of
 //! (g·I − J) u = r becomes one 8×8 symmetric positive definite system
 //!   (g² M + g c I + S) u_q̇ = g M r_q̇ − S r_q,   u_q = (r_q + u_q̇) / g,
-//! and the other state components (prescribed T1 motion, v_rel) are explicit: u = r / g.
+//! and the other state components (prescribed T1 motion) are explicit: u = r / g, except one that
+//! integrates a linear readout of the accelerations, ẋ = bᵀq̈ + (non-stiff terms) (the NIC
+//! relative velocity): its row of J is bᵀ ∂q̈/∂(q, q̇), and the q̇ rows turn its solve into
+//!   u_x = (r_x + bᵀ(g u_q̇ − r_q̇)) / g
+//! (the ∂f/∂t terms cancel). Left explicit, its error estimate carried the stiff transients of q̈
+//! and set the step size over a third of the default case.
 //! ∂f/∂t keeps the damping's ramps, −ċ M⁻¹ q̇ on q̇ (stiff-sized: c rises by 12 N·m·s/rad in
 //! 25 ms); the drive's slopes are left out.
 
@@ -32,13 +37,15 @@ pub struct ChainLinearization {
     pub damping_rate_torque: JointVector,
     /// Offset of q̇ in the state (q at 0).
     pub velocity_offset: usize,
+    /// The state that integrates bᵀq̈, and b.
+    pub acceleration_readout: Option<(usize, JointVector)>,
     g: f64,
     factor: Option<Cholesky<N_BODIES>>,
 }
 
 impl ChainLinearization {
     pub fn new(mass: MassMatrix, stiffness: MassMatrix, damping: f64, damping_rate_torque: JointVector, velocity_offset: usize) -> Self {
-        ChainLinearization { mass, stiffness, damping, damping_rate_torque, velocity_offset, g: 0.0, factor: None }
+        ChainLinearization { mass, stiffness, damping, damping_rate_torque, velocity_offset, acceleration_readout: None, g: 0.0, factor: None }
     }
 
     /// S from its diagonal (joint slopes, ≥ 0) and a symmetric matrix part (muscle tone).
@@ -72,6 +79,9 @@ impl<const N: usize> Linearization<N> for ChainLinearization {
             // f_t = −M⁻¹ ċ q̇ on q̇, so M (r_q̇ + w f_t) = M r_q̇ − w ċ q̇.
             let u_v = chol.solve(&((self.mass * r_v - self.damping_rate_torque * w) * g - self.stiffness * r_q));
             out.fixed_rows_mut::<N_BODIES>(0).copy_from(&((r_q + u_v) / g));
+            if let Some((x, b)) = &self.acceleration_readout {
+                out[*x] = (r[*x] + b.dot(&(u_v * g - r_v))) / g;
+            }
             out.fixed_rows_mut::<N_BODIES>(v).copy_from(&u_v);
         }
         out

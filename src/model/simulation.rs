@@ -8,7 +8,7 @@ use nalgebra::{SVector, Vector2};
 use super::math;
 use super::criteria::{nic, InjuryCriteria};
 use super::dynamics::{
-    forward_dynamics, inverse_dynamics, kinetic_energy, mass_matrix, oc_acceleration, BaseMotion, Configuration,
+    forward_dynamics, inverse_dynamics, kinetic_energy, mass_matrix, oc_acceleration, oc_lever, BaseMotion, Configuration,
     JointVector, Loads, MassMatrix,
 };
 use super::geometry::{rotate, Geometry, N_BODIES};
@@ -304,7 +304,11 @@ impl Equations<'_> {
         }
         let stiffness = ChainLinearization::stiffness_matrix(&slope, self.tone);
         let damping = &self.params.damping;
-        ChainLinearization::new(e.mass, stiffness, damping.coefficient(t), qd * damping.rate(t), QD)
+        let mut lin = ChainLinearization::new(e.mass, stiffness, damping.coefficient(t), qd * damping.rate(t), QD);
+        // v_rel' = (a_T1 − a_OC)·x_T1: b_j = −∂a_OC/∂q̈_j · x_T1.
+        let (t1_x_axis, _) = e.cfg.base_axes();
+        lin.acceleration_readout = Some((V_REL, JointVector::from_fn(|j, _| -oc_lever(&e.cfg, j).dot(&t1_x_axis))));
+        lin
     }
 
     /// `use_it` of the chain, its derivative and its loads at (t, y), each computed once (q̈ of
