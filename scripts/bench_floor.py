@@ -110,9 +110,10 @@ def archive_member(_zip, member, *_):
     return "extract: other members (resources)"
 
 
-# The seams: (group, phase, owner, attribute) of what simulate_fmu reaches, in the order it does;
-# a phase of None is named per call (zip member, FMI function). The FMI functions' ctypes
-# pointers are timed one by one (FMI_GROUP) through the instance's function table.
+# The seams: (group, phase, owner, attribute) of what simulate_fmu reaches, in the order it does.
+# A phase of None is named per call (the zip member); an owner of None is a row whose time another
+# seam charges (per member, or the schema's validate). The FMI functions' ctypes pointers are timed
+# one by one through the instance's function table, each a row of its FMI_GROUP.
 MD = fmpy.model_description
 SEAMS = [
     ("platform check", "supported_platforms (zip namelist)", fmpy, "supported_platforms"),
@@ -123,7 +124,8 @@ SEAMS = [
     ("read_model_description", "XSD validation", None, None),
     ("read_model_description", "fmpy's checks (validate_model_description)", fmpy.validation, "validate_model_description"),
     ("extract", "extract: zip open, mkdtemp, name checks", fmpy.simulation, "extract"),
-    ("extract", "extract: linux64 binary (inflate + write)", zipfile.ZipFile, "_extract_member"),
+    ("extract", None, zipfile.ZipFile, "_extract_member"),
+    ("extract", "extract: linux64 binary (inflate + write)", None, None),
     ("extract", "extract: win64 binary (inflate + write)", None, None),
     ("extract", "extract: other members (resources)", None, None),
     ("load + instantiate", "instantiate_fmu (its own lines)", fmpy.simulation, "instantiate_fmu"),
@@ -191,7 +193,7 @@ def phase_patches(clock):
     for _, phase, owner, attribute in SEAMS:
         if owner is None:
             continue
-        fn = owner.__dict__[attribute] if isinstance(owner, type) else getattr(owner, attribute)
+        fn = attribute_of(owner, attribute)
         if attribute == "_extract_member":
             patches.append((owner, attribute, clock.timed(None, fn, phase_of=archive_member)))
             continue
@@ -209,12 +211,16 @@ def timed_schema(clock, schema):
     return TimedSchema(schema, clock.timed("XSD validation", schema.validate))
 
 
+def attribute_of(owner, attribute):
+    """What setattr replaces: a class's own entry (not an inherited one), a module's attribute."""
+    return owner.__dict__[attribute] if isinstance(owner, type) else getattr(owner, attribute)
+
+
 @contextlib.contextmanager
 def patched(patches):
     """Sets each (owner, attribute, replacement) for the block; restores the originals after,
     and checks that they are back."""
-    originals = [(owner, attribute, owner.__dict__[attribute] if isinstance(owner, type) else getattr(owner, attribute))
-                 for owner, attribute, _ in patches]
+    originals = [(owner, attribute, attribute_of(owner, attribute)) for owner, attribute, _ in patches]
     try:
         for owner, attribute, replacement in patches:
             setattr(owner, attribute, replacement)
@@ -223,8 +229,7 @@ def patched(patches):
         for owner, attribute, original in reversed(originals):
             setattr(owner, attribute, original)
         for owner, attribute, original in originals:
-            current = owner.__dict__[attribute] if isinstance(owner, type) else getattr(owner, attribute)
-            if current is not original:
+            if attribute_of(owner, attribute) is not original:
                 raise RuntimeError(f"{owner.__name__}.{attribute} was not restored")
 
 
@@ -233,14 +238,16 @@ def simulate(fmu, options):
 
 
 def interleaved(cases, repeat, run):
-    """run(name, fmu, options) for each case in turn, repeat times (load drifts hit all alike)."""
+    """run(name, fmu, options) for each case (fmu, options, patches) in turn under its patches,
+    repeat times (load drifts hit all cases alike)."""
     for _ in range(repeat):
-        for name, (fmu, options) in cases.items():
-            run(name, fmu, options)
+        for name, (fmu, options, patches) in cases.items():
+            with patched(patches):
+                run(name, fmu, options)
 
 
-def plain_medians(cases, repeat, patches=()):
-    """Median simulate_fmu time per case (s), nothing timed inside; patches apply throughout."""
+def plain_medians(cases, repeat):
+    """Median simulate_fmu time per case (s), nothing timed inside, and each case's last result."""
     times = {name: [] for name in cases}
     results = {}
 
@@ -248,13 +255,13 @@ def plain_medians(cases, repeat, patches=()):
         start = time.perf_counter()
         results[name] = simulate(fmu, options)
         times[name].append(time.perf_counter() - start)
-    with patched(list(patches)):
-        interleaved(cases, repeat, run)
+    interleaved(cases, repeat, run)
     return {name: float(np.median(t)) for name, t in times.items()}, results
 
 
 def phase_runs(cases, repeat):
-    """Per case, one {phase: own s} per run, with the unaccounted remainder and the total."""
+    """Per case, one {phase: own s} per run, with the unaccounted remainder and the total, and
+    each case's last result."""
     clock = PhaseClock()
     runs = {name: [] for name in cases}
     results = {}
@@ -278,7 +285,7 @@ def table_rows(runs):
     rows, seen = [], set()
     groups = list(dict.fromkeys(group for group, *_ in SEAMS))
     for group in groups:
-        phases = list(dict.fromkeys(phase for g, phase, *_ in SEAMS if g == group))
+        phases = list(dict.fromkeys(phase for g, phase, *_ in SEAMS if g == group and phase))
         phases += [name for name, g in FMI_GROUP.items() if g == group]
         rows.append((group, phases, True))
         rows += [(f"  {p} (in the FMU, via ctypes)" if p in FMI_GROUP else f"  {p}", [p], False) for p in phases]
@@ -295,15 +302,15 @@ def median_of(case_runs, phases):
     return float(np.median([sum(r.get(p, 0.0) for p in phases) for r in case_runs]))
 
 
-def repack(src, dst, drop=(), add=(), compression=None):
+def repack(src, dst, drop=(), add=(), compression=zipfile.ZIP_DEFLATED):
     """A copy of the archive src without the members starting with drop, with add's (name, bytes),
-    each member deflated as in src or with compression."""
-    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w") as zout:
+    every member compressed with compression (zlib's default level for deflate)."""
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w", compression=compression) as zout:
         for info in zin.infolist():
-            if not info.filename.startswith(tuple(drop) or ("\0",)):
-                zout.writestr(info.filename, zin.read(info), compress_type=compression if compression is not None else info.compress_type)
+            if not (drop and info.filename.startswith(tuple(drop))):
+                zout.writestr(info.filename, zin.read(info))
         for name, data in add:
-            zout.writestr(name, data, compress_type=compression if compression is not None else zipfile.ZIP_DEFLATED)
+            zout.writestr(name, data)
     return dst
 
 
@@ -312,6 +319,29 @@ def members(fmu):
     with zipfile.ZipFile(fmu) as z:
         return ", ".join(f"{i.filename} {i.file_size / 1e3:.0f} KB ({i.compress_size / 1e3:.0f})"
                          for i in z.infolist() if i.filename.startswith(("resources", "binaries/")))
+
+
+def print_breakdown(runs, plain, columns, headers):
+    """The table: phases, then the sum of their medians against the timed and the plain totals."""
+    print(f"{'phase (median over the runs, ms)':<58}" + "".join(f"{h:>{max(10, len(h) + 2)}}" for h in headers))
+
+    def line(label, m):
+        values = [m[c] for c in columns]
+        values.insert(2, values[1] - values[0])
+        print(f"{label:<58}" + "".join(f"{v:>{max(10, len(h) + 2)}.3f}" for v, h in zip(values, headers)))
+    sums = dict.fromkeys(columns, 0.0)
+    for label, phases, group in table_rows(runs):
+        m = {c: median_of(runs[c], phases) * 1e3 for c in columns}
+        if not group or phases == [UNACCOUNTED]:
+            sums = {c: sums[c] + m[c] for c in columns}
+        line(label, m)
+    line("sum of the phase medians", sums)
+    line("simulate_fmu total, timed run (median)", {c: median_of(runs[c], ["total"]) * 1e3 for c in columns})
+    line("simulate_fmu total, plain run (median)", {c: plain[c] * 1e3 for c in columns})
+    expected = {p for _, phases, group in table_rows({}) if not group for p in phases}
+    missing = {c: sorted(expected - set().union(*runs[c])) for c in columns}
+    print("seams not reached: " + "; ".join(f"{h}: {', '.join(missing[c]) or 'none'}"
+                                             for c, h in zip(columns, [headers[0], headers[1], headers[3]])))
 
 
 def main():
@@ -330,73 +360,65 @@ def main():
 
     name = args.fmu.stem
     one = {"output": [args.channel]}
-    cases = {"floor": (floor, {}), name: (args.fmu, {}), "one": (args.fmu, one)}
-    runs, phased = phase_runs(cases, args.repeat)
-    plain, results = plain_medians(cases, args.repeat)
-    for case in cases:
-        if phased[case].dtype != results[case].dtype or phased[case].tobytes() != results[case].tobytes():
-            raise RuntimeError(f"{case}: the timed run's result differs from the plain run's")
-    columns = ["floor", name, "one"]
-    header = f"{'phase (medians over ' + str(args.repeat) + ' runs, ms)':<58}{'floor':>8}{name:>10}{name + ' - floor':>18}{'1 output':>10}"
-    print(f"\nwhere simulate_fmu's time goes: every function it reaches wrapped with perf_counter "
-          f"accumulators (own time, nested calls excluded); {name} 1 output = output=[{args.channel!r}]")
-    print(header)
-    sums = dict.fromkeys(columns, 0.0)
-    for label, phases, group in table_rows(runs):
-        m = {c: median_of(runs[c], phases) * 1e3 for c in columns}
-        if not group:
-            for c in columns:
-                sums[c] += m[c]
-        print(f"{label:<58}{m['floor']:>8.3f}{m[name]:>10.3f}{m[name] - m['floor']:>18.3f}{m['one']:>10.3f}")
-    total = {c: median_of(runs[c], ["total"]) * 1e3 for c in columns}
-    sums = {c: sums[c] + median_of(runs[c], [UNACCOUNTED]) * 1e3 for c in columns}
-    for label, m in [("sum of the phase medians", sums), ("simulate_fmu total, timed run (median)", total),
-                     ("simulate_fmu total, plain run (median)", {c: plain[c] * 1e3 for c in columns})]:
-        print(f"{label:<58}{m['floor']:>8.3f}{m[name]:>10.3f}{m[name] - m['floor']:>18.3f}{m['one']:>10.3f}")
-
-    skipped, _ = plain_medians(cases, args.repeat, [skip_do_step_patch()])
-    print(f"\nthe bound: a zero-cost model with {name}'s interface (the plain runs above; "
-          f"'no-op' = fmi2DoStep replaced by a no-op returning fmi2OK, measured over {args.repeat} more runs each)")
-    for label, case in [(f"all {len(results[name].dtype.names) - 1} outputs", name), (f"output=[{args.channel!r}]", "one")]:
-        step = median_of(runs[case], ["fmi2DoStep"])
-        print(f"  {label}: {plain[case] * 1e3:.2f} ms - {step * 1e3:.2f} ms inside fmi2DoStep = {(plain[case] - step) * 1e3:.2f} ms "
-              f"= {(plain[case] - step) / plain['floor']:.2f}x the floor ({plain['floor'] * 1e3:.2f} ms); "
-              f"measured with the no-op: {skipped[case] * 1e3:.2f} ms = {skipped[case] / plain['floor']:.2f}x "
-              f"(against the floor's own no-op run, {skipped['floor'] * 1e3:.2f} ms: {skipped[case] / skipped['floor']:.2f}x)")
-
+    cases = {"floor": (floor, {}, ()), name: (args.fmu, {}, ()), "one": (args.fmu, one, ())}
+    no_op = [skip_do_step_patch()]
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         with zipfile.ZipFile(args.fmu) as z:
-            dll = next((z.read(i) for i in z.infolist() if i.filename.startswith("binaries/win64/")), None)
-        unpacked = {case: fmpy.extract(str(fmu), tmp / case) for case, (fmu, _) in cases.items() if case != "one"}
-        no_validation = {"validate": False}
-        pre_read = {case: {"validate": False, "model_description": fmpy.model_description.read_model_description(str(fmu))}
-                    for case, (fmu, _) in cases.items() if case != "one"}
+            dll = [(f"binaries/win64/{floor.stem}.dll", z.read(i)) for i in z.infolist() if i.filename.startswith("binaries/win64/")]
+        unpacked = {"floor": fmpy.extract(str(floor), tmp / "floor"), name: fmpy.extract(str(args.fmu), tmp / name)}
+        pre_read = {c: {"validate": False, "model_description": fmpy.model_description.read_model_description(str(f))}
+                    for c, f in [("floor", floor), (name, args.fmu)]}
         variants = [  # (label, floor case, model case)
             ("as packaged", cases["floor"], cases[name]),
-            ("linux64 binary only (the floor has no other)", cases["floor"],
-             (repack(args.fmu, tmp / "linux64.fmu", drop=["binaries/win64/"]), {})),
-            (f"both with a win64 DLL (the floor: {name}'s, never loaded)", (repack(floor, tmp / "win64.fmu",
-             add=[("binaries/win64/Floor.dll", dll)] if dll else []), {}), cases[name]),
-            ("every member stored, not deflated", (repack(floor, tmp / "floor-stored.fmu", compression=zipfile.ZIP_STORED), {}),
-             (repack(args.fmu, tmp / "stored.fmu", compression=zipfile.ZIP_STORED), {})),
-            ("simulate_fmu(validate=False)", (floor, no_validation), (args.fmu, no_validation)),
-            ("unpacked once: simulate_fmu(the folder)", (unpacked["floor"], {}), (unpacked[name], {})),
-            ("  + model_description read once, validate=False", (unpacked["floor"], pre_read["floor"]),
-             (unpacked[name], pre_read[name])),
+            ("linux64 binary only (the floor has only that)", cases["floor"],
+             (repack(args.fmu, tmp / "linux64.fmu", drop=["binaries/win64/"]), {}, ())),
+            ("both with a win64 DLL (the floor: a copy of the model's)",
+             (repack(floor, tmp / "win64.fmu", add=dll), {}, ()), cases[name]),
+            ("every member stored, not deflated", (repack(floor, tmp / "floor-stored.fmu", compression=zipfile.ZIP_STORED), {}, ()),
+             (repack(args.fmu, tmp / "stored.fmu", compression=zipfile.ZIP_STORED), {}, ())),
+            ("unpacked to tmpfs (tempfile.tempdir = /dev/shm)", (floor, {}, [(tempfile, "tempdir", "/dev/shm")]),
+             (args.fmu, {}, [(tempfile, "tempdir", "/dev/shm")])),
+            ("simulate_fmu(validate=False)", (floor, {"validate": False}, ()), (args.fmu, {"validate": False}, ())),
+            ("unpacked once: simulate_fmu(the folder)", (unpacked["floor"], {}, ()), (unpacked[name], {}, ())),
+            ("  + model_description read once, validate=False", (unpacked["floor"], pre_read["floor"], ()),
+             (unpacked[name], pre_read[name], ())),
         ]
-        variant_cases = {}
+        if not Path("/dev/shm").is_dir():
+            variants = [v for v in variants if "tmpfs" not in v[0]]
+        plain_cases = dict(cases)
+        plain_cases.update({f"{c} no-op": (fmu, options, no_op) for c, (fmu, options, _) in cases.items()})
         for label, floor_case, model_case in variants:
-            variant_cases[(label, "floor")] = floor_case
-            variant_cases[(label, name)] = model_case
-        medians, _ = plain_medians(variant_cases, args.repeat)
-    print(f"\narchive contents and call choices (medians over {args.repeat} interleaved runs each)")
+            plain_cases.setdefault((label, "floor"), floor_case)
+            plain_cases.setdefault((label, name), model_case)
+        runs, phased = phase_runs(cases, args.repeat)
+        plain, results = plain_medians(plain_cases, args.repeat)
+    for case in cases:
+        if phased[case].dtype != results[case].dtype or phased[case].tobytes() != results[case].tobytes():
+            raise RuntimeError(f"{case}: the timed run's result differs from the plain run's")
+
+    print(f"\nwhere simulate_fmu's time goes ({args.repeat} runs each, interleaved): every function it reaches "
+          f"wrapped with perf_counter accumulators, own time (nested timed calls excluded); "
+          f"'1 output' = {name} with output=[{args.channel!r}]")
+    print_breakdown(runs, plain, ["floor", name, "one"], ["floor", name, f"{name} - floor", "1 output"])
+
+    print(f"\nthe bound: a zero-cost model with {name}'s interface (plain runs; 'no-op' = fmi2DoStep "
+          f"replaced by a no-op returning fmi2OK, {args.repeat} runs each, interleaved with the others)")
+    for label, case in [(f"all {len(results[name].dtype.names) - 1} outputs", name), (f"output=[{args.channel!r}]", "one")]:
+        step = median_of(runs[case], ["fmi2DoStep"])
+        free = plain[f"{case} no-op"]
+        print(f"  {label}: {plain[case] * 1e3:.2f} ms - {step * 1e3:.2f} ms inside fmi2DoStep = {(plain[case] - step) * 1e3:.2f} ms "
+              f"= {(plain[case] - step) / plain['floor']:.2f}x the floor ({plain['floor'] * 1e3:.2f} ms); "
+              f"measured with the no-op: {free * 1e3:.2f} ms = {free / plain['floor']:.2f}x "
+              f"({free / plain['floor no-op']:.2f}x the floor's own no-op run, {plain['floor no-op'] * 1e3:.2f} ms)")
+
+    print(f"\narchive contents and call choices (plain runs, medians, interleaved with the others)")
     print(f"  {floor.name} unpacks {members(floor)}")
     print(f"  {args.fmu.name} unpacks {members(args.fmu)}")
-    print(f"{'':<58}{'floor':>8}{name:>10}{'ratio':>8}")
+    print(f"{'':<58}{'floor':>10}{name:>10}{'ratio':>10}")
     for label, _, _ in variants:
-        f, m = medians[(label, "floor")], medians[(label, name)]
-        print(f"{label:<58}{f * 1e3:>8.2f}{m * 1e3:>10.2f}{m / f:>8.2f}")
+        f, m = plain[(label, "floor")], plain[(label, name)]
+        print(f"{label:<58}{f * 1e3:>10.2f}{m * 1e3:>10.2f}{m / f:>10.2f}")
 
 
 if __name__ == "__main__":
