@@ -13,7 +13,8 @@ time, nested calls excluded, so the phases of one call add up to its total; what
 printed as the unaccounted remainder. From it, the bound: the ratio a zero-cost model with
 HeadNeck's interface would reach (HeadNeck's total without the time inside fmi2DoStep, and
 measured directly with fmi2DoStep replaced by a no-op), for all outputs and for one channel; and
-what the archive's contents (the win64 DLL, compression) and two user choices do to both FMUs.
+what the archive's contents (the win64 DLL, compression), the temporary folder's file system and a
+caller's choices (validate=False, an unpacked folder, a model description read once) do to both.
 
 Run: .venv/bin/python scripts/bench_floor.py [--repeat 21]
 """
