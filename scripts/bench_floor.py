@@ -13,7 +13,8 @@ time, nested calls excluded, so the phases of one call add up to its total; what
 printed as the unaccounted remainder. From it, the bound: the ratio a zero-cost model with
 HeadNeck's interface would reach (HeadNeck's total without the time inside fmi2DoStep, and
 measured directly with fmi2DoStep replaced by a no-op), for all outputs and for one channel; and
-what the archive's contents (the win64 DLL, compression), the temporary folder's file system and a
+what the archive's contents (the win64 DLL: the floor is also packed with its own, cross-built, as
+target/bench/Floor-win64.fmu; compression), the temporary folder's file system and a
 caller's choices (validate=False, an unpacked folder, a model description read once) do to both.
 
 Run: .venv/bin/python scripts/bench_floor.py [--repeat 21]
@@ -42,13 +43,31 @@ from fmpy import simulate_fmu
 
 ROOT = Path(__file__).resolve().parents[1]
 FLOOR = ROOT / "target" / "bench" / "Floor.fmu"
+FLOOR_WIN64 = ROOT / "target" / "bench" / "Floor-win64.fmu"
+WIN64 = "x86_64-pc-windows-gnu"
 
 
 def build_floor():
     subprocess.run(["cargo", "build", "--release", "--locked", "-p", "Floor", "-p", "headneck"], cwd=ROOT, check=True)
-    subprocess.run([str(ROOT / "target" / "release" / "package-fmu"), "--model", "Floor", "--out", str(FLOOR)],
+    # linux64 only, always: package-fmu adds the floor's win64 DLL whenever one was built, which
+    # would move the floor by the DLL's extraction (FLOOR_WIN64 is that variant)
+    subprocess.run([str(ROOT / "target" / "release" / "package-fmu"), "--model", "Floor", "--out", str(FLOOR),
+                    "--library-win64", str(ROOT / "target" / "bench" / "no-win64-dll")],
                    cwd=ROOT, check=True, capture_output=True)
     return FLOOR
+
+
+def build_floor_win64():
+    """The floor with its own win64 DLL too (the shape of HeadNeck's archive), or None where the
+    cross build is not set up (scripts/setup_cross.sh)."""
+    built = subprocess.run(["cargo", "build", "--release", "--locked", "-p", "Floor", "--target", WIN64],
+                           cwd=ROOT, capture_output=True, text=True)
+    if built.returncode != 0:
+        return None
+    subprocess.run([str(ROOT / "target" / "release" / "package-fmu"), "--model", "Floor", "--out", str(FLOOR_WIN64),
+                    "--library-win64", str(ROOT / "target" / WIN64 / "release" / "Floor.dll")],
+                   cwd=ROOT, check=True, capture_output=True)
+    return FLOOR_WIN64
 
 
 def median_time(fmu, repeat):
@@ -158,6 +177,7 @@ FMI_GROUP = {"fmi2Instantiate": "load + instantiate", "fmi2SetupExperiment": "in
              "fmi2DoStep": "steps", "fmi2GetReal": "record", "fmi2GetBoolean": "record", "fmi2Terminate": "terminate + free",
              "fmi2FreeInstance": "terminate + free"}
 UNACCOUNTED = "unaccounted: simulate_fmu's own lines, timer overhead"
+SAME_SHAPE = "both with a win64 DLL (the floor's own, cross-built)"
 
 
 def c_function(wrapper, c_fun):
@@ -303,15 +323,13 @@ def median_of(case_runs, phases):
     return float(np.median([sum(r.get(p, 0.0) for p in phases) for r in case_runs]))
 
 
-def repack(src, dst, drop=(), add=(), compression=zipfile.ZIP_DEFLATED):
-    """A copy of the archive src without the members starting with drop, with add's (name, bytes),
-    every member compressed with compression (zlib's default level for deflate)."""
+def repack(src, dst, drop=(), compression=zipfile.ZIP_DEFLATED):
+    """A copy of the archive src without the members starting with drop, every member compressed
+    with compression (zlib's default level for deflate)."""
     with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w", compression=compression) as zout:
         for info in zin.infolist():
             if not (drop and info.filename.startswith(tuple(drop))):
                 zout.writestr(info.filename, zin.read(info))
-        for name, data in add:
-            zout.writestr(name, data)
     return dst
 
 
@@ -352,6 +370,7 @@ def main():
     ap.add_argument("--channel", default="upperNeck.My", help="the one variable recorded in the one-channel runs")
     args = ap.parse_args()
     floor = build_floor()
+    floor_win64 = build_floor_win64()
     floor_median, floor_min, floor_result = median_time(floor, args.repeat)
     model_median, model_min, model_result = median_time(args.fmu, args.repeat)
     print(f"floor {floor.name}: {len(floor_result)} points, x(0.3) = {floor_result['x'][-1]:.12f} (exp(-0.3) = {np.exp(-0.3):.12f})")
@@ -365,33 +384,31 @@ def main():
     no_op = [skip_do_step_patch()]
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        with zipfile.ZipFile(args.fmu) as z:
-            dll = [(f"binaries/win64/{floor.stem}.dll", z.read(i)) for i in z.infolist() if i.filename.startswith("binaries/win64/")]
         unpacked = {"floor": fmpy.extract(str(floor), tmp / "floor"), name: fmpy.extract(str(args.fmu), tmp / name)}
         pre_read = {c: {"validate": False, "model_description": fmpy.model_description.read_model_description(str(f))}
                     for c, f in [("floor", floor), (name, args.fmu)]}
-        variants = [  # (label, floor case, model case)
-            ("as packaged", cases["floor"], cases[name]),
-            ("linux64 binary only (the floor has only that)", cases["floor"],
+        tmpfs = [(tempfile, "tempdir", "/dev/shm")]
+        variants = [  # (label, floor case, model case): a case is (fmu, options, patches) or a key of cases
+            ("as packaged", "floor", name),
+            ("linux64 binary only (the floor has only that)", "floor",
              (repack(args.fmu, tmp / "linux64.fmu", drop=["binaries/win64/"]), {}, ())),
-            ("both with a win64 DLL (the floor: a copy of the model's)",
-             (repack(floor, tmp / "win64.fmu", add=dll), {}, ()), cases[name]),
+            *([(SAME_SHAPE, (floor_win64, {}, ()), name)] if floor_win64 else []),
             ("every member stored, not deflated", (repack(floor, tmp / "floor-stored.fmu", compression=zipfile.ZIP_STORED), {}, ()),
              (repack(args.fmu, tmp / "stored.fmu", compression=zipfile.ZIP_STORED), {}, ())),
-            ("unpacked to tmpfs (tempfile.tempdir = /dev/shm)", (floor, {}, [(tempfile, "tempdir", "/dev/shm")]),
-             (args.fmu, {}, [(tempfile, "tempdir", "/dev/shm")])),
+            *([("unpacked to tmpfs (tempfile.tempdir = /dev/shm)", (floor, {}, tmpfs), (args.fmu, {}, tmpfs))]
+              if Path("/dev/shm").is_dir() else []),
             ("simulate_fmu(validate=False)", (floor, {"validate": False}, ()), (args.fmu, {"validate": False}, ())),
             ("unpacked once: simulate_fmu(the folder)", (unpacked["floor"], {}, ()), (unpacked[name], {}, ())),
             ("  + model_description read once, validate=False", (unpacked["floor"], pre_read["floor"], ()),
              (unpacked[name], pre_read[name], ())),
         ]
-        if not Path("/dev/shm").is_dir():
-            variants = [v for v in variants if "tmpfs" not in v[0]]
         plain_cases = dict(cases)
         plain_cases.update({f"{c} no-op": (fmu, options, no_op) for c, (fmu, options, _) in cases.items()})
-        for label, floor_case, model_case in variants:
-            plain_cases.setdefault((label, "floor"), floor_case)
-            plain_cases.setdefault((label, name), model_case)
+        rows = []  # (label, floor key, model key) of plain_cases
+        for label, *pair in variants:
+            keys = [case if isinstance(case, str) else (label, which) for which, case in zip(("floor", name), pair)]
+            plain_cases.update({key: case for key, case in zip(keys, pair) if not isinstance(case, str)})
+            rows.append((label, *keys))
         runs, phased = phase_runs(cases, args.repeat)
         plain, results = plain_medians(plain_cases, args.repeat)
     for case in cases:
@@ -408,17 +425,23 @@ def main():
     for label, case in [(f"all {len(results[name].dtype.names) - 1} outputs", name), (f"output=[{args.channel!r}]", "one")]:
         step = median_of(runs[case], ["fmi2DoStep"])
         free = plain[f"{case} no-op"]
+        shaped = plain.get((SAME_SHAPE, "floor"))
         print(f"  {label}: {plain[case] * 1e3:.2f} ms - {step * 1e3:.2f} ms inside fmi2DoStep = {(plain[case] - step) * 1e3:.2f} ms "
               f"= {(plain[case] - step) / plain['floor']:.2f}x the floor ({plain['floor'] * 1e3:.2f} ms); "
               f"measured with the no-op: {free * 1e3:.2f} ms = {free / plain['floor']:.2f}x "
-              f"({free / plain['floor no-op']:.2f}x the floor's own no-op run, {plain['floor no-op'] * 1e3:.2f} ms)")
+              f"({free / plain['floor no-op']:.2f}x the floor's own no-op run, {plain['floor no-op'] * 1e3:.2f} ms"
+              + (f"; {free / shaped:.2f}x the floor with its win64 DLL too, {shaped * 1e3:.2f} ms)" if shaped else ")"))
 
     print(f"\narchive contents and call choices (plain runs, medians, interleaved with the others)")
     print(f"  {floor.name} unpacks {members(floor)}")
+    if floor_win64:
+        print(f"  {floor_win64.name} unpacks {members(floor_win64)}")
+    else:
+        print(f"  (no win64 cross build here, scripts/setup_cross.sh: the floor with a win64 DLL is left out)")
     print(f"  {args.fmu.name} unpacks {members(args.fmu)}")
     print(f"{'':<58}{'floor':>10}{name:>10}{'ratio':>10}")
-    for label, _, _ in variants:
-        f, m = plain[(label, "floor")], plain[(label, name)]
+    for label, floor_key, model_key in rows:
+        f, m = plain[floor_key], plain[model_key]
         print(f"{label:<58}{f * 1e3:>10.2f}{m * 1e3:>10.2f}{m / f:>10.2f}")
 
 
