@@ -25,7 +25,7 @@ pub struct BaseMotion {
 }
 
 /// Positions and velocities of the chain for one (q, q̇) and base state.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug)]
 pub struct Configuration {
     /// sin and cos of each body's absolute angle ψ_k.
     pub sin_cos: [(f64, f64); N_BODIES],
@@ -89,7 +89,7 @@ impl Configuration {
 }
 
 /// Result of the inverse dynamics: accelerations and the loads every joint carries.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug)]
 pub struct Loads {
     /// Force on body k from the body below, at joint k, in S, N.
     pub force: [Vector2<f64>; N_BODIES],

@@ -36,7 +36,7 @@ impl Default for ContactParameters {
 }
 
 /// The contact point of one configuration and the force on it, in S.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug)]
 pub struct HeadForce {
     /// From the T1 origin, in S, m.
     pub point: Vector2<f64>,

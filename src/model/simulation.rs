@@ -151,11 +151,11 @@ struct Equations<'a> {
 /// cleared when what else f depends on changes (inputs, parameters at initialization, a restored
 /// state). A cache is not part of the model's value: it compares equal and clones empty.
 #[derive(Default)]
-struct ChainCache(RefCell<ChainState>);
+struct ChainCache(RefCell<Option<ChainState>>);
 
 impl ChainCache {
     fn clear(&self) {
-        self.0.borrow_mut().valid = false;
+        *self.0.borrow_mut() = None;
     }
 }
 
@@ -178,10 +178,8 @@ impl std::fmt::Debug for ChainCache {
 }
 
 /// The chain's configuration, applied torques and mass matrix at one point (t, y).
-#[derive(Clone, Copy, Default)]
+#[derive(Clone, Copy)]
 struct ChainState {
-    /// Whether the rest holds a point.
-    valid: bool,
     t: f64,
     y: State,
     cfg: Configuration,
@@ -199,7 +197,7 @@ struct ChainState {
 
 /// Bitwise equality (not ==, which equates −0 and 0 and never NaN).
 fn same_point(t: f64, y: &State, e: &ChainState) -> bool {
-    e.valid && t.to_bits() == e.t.to_bits() && y.iter().zip(e.y.iter()).all(|(a, b)| a.to_bits() == b.to_bits())
+    t.to_bits() == e.t.to_bits() && y.iter().zip(e.y.iter()).all(|(a, b)| a.to_bits() == b.to_bits())
 }
 
 /// What an accepted point gives the running criteria: NIC and the upper-neck shear and moment.
@@ -239,20 +237,23 @@ impl Equations<'_> {
     }
 
     /// `use_it` of the chain at (t, y): the last evaluation's when it was at this very point.
-    /// Lent and refilled in place, not copied (it is a few kilobytes).
+    /// Lent in place, not copied (it is a few kilobytes).
     fn with_chain<R>(&self, t: f64, y: &State, use_it: impl FnOnce(&mut ChainState) -> R) -> R {
-        let mut e = self.last.0.borrow_mut();
-        if !same_point(t, y, &e) {
-            e.base = self.base_motion(t, y);
+        let mut last = self.last.0.borrow_mut();
+        if last.as_ref().is_some_and(|e| !same_point(t, y, e)) {
+            *last = None;
+        }
+        let e = last.get_or_insert_with(|| {
+            let base = self.base_motion(t, y);
             let q = y.fixed_rows::<N_BODIES>(0).into_owned();
             let qd = y.fixed_rows::<N_BODIES>(QD).into_owned();
-            e.cfg = Configuration::new(self.geom, &e.base, &q, &qd);
-            (e.torque, e.spring) = self.joint_torques(t, y);
-            e.contact = HeadForce::new(&e.cfg, &self.params.contact, self.input.contact_force(t));
-            e.mass = mass_matrix(self.geom, &e.cfg);
-            (e.valid, e.t, e.y, e.derivative, e.loads) = (true, t, *y, None, None);
-        }
-        use_it(&mut e)
+            let cfg = Configuration::new(self.geom, &base, &q, &qd);
+            let (torque, spring) = self.joint_torques(t, y);
+            let contact = HeadForce::new(&cfg, &self.params.contact, self.input.contact_force(t));
+            let mass = mass_matrix(self.geom, &cfg);
+            ChainState { t, y: *y, cfg, base, torque, spring, mass, contact, derivative: None, loads: None }
+        });
+        use_it(e)
     }
 
     fn derivative(&self, t: f64, y: &State) -> State {
