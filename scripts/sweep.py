@@ -183,9 +183,14 @@ def main():
     failed = sum(r["status"] != "ok" for r in rows)
     print(f"sweep: {len(rows)} cases in {elapsed:.2f} s = {len(rows) / elapsed:.1f} cases/s on {n_workers} workers "
           f"({failed} not ok); wrote {args.out}")
-    client.close()
     if cluster:
+        # Our own cluster: the scheduler tells its workers to stop before it closes (closing the
+        # client and then the cluster let a worker's heartbeat find the scheduler gone, and dask
+        # logged a traceback after a run that had succeeded).
+        client.shutdown()
         cluster.close()
+    else:
+        client.close()
 
 
 if __name__ == "__main__":
