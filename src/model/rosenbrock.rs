@@ -162,7 +162,8 @@ impl Ros34pw2 {
 }
 
 /// One ROS34PW2 step of size h from (t, y) with f(t, y) = `f0`, ending at `t_new`: the 3rd-order
-/// solution, f at it, and the scaled error norm (NaN when anything was not finite or g·I − J not factorizable).
+/// solution, f at it, and the scaled error norm (NaN when anything was not finite or g·I − J not
+/// factorizable).
 fn step<const N: usize, F, L>(
     f: &mut F,
     lin: &mut L,

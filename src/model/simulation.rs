@@ -264,11 +264,12 @@ impl Equations<'_> {
     fn derivative_in(&self, e: &mut ChainState) -> State {
         match e.derivative {
             Some(d) => d,
-            None => *e.derivative.insert(self.derivative_of(e, &e.y)),
+            None => *e.derivative.insert(self.derivative_of(e)),
         }
     }
 
-    fn derivative_of(&self, e: &ChainState, y: &State) -> State {
+    fn derivative_of(&self, e: &ChainState) -> State {
+        let y = &e.y;
         let contact = e.contact.generalized_force(&e.cfg);
         let (qdd, bias) = forward_dynamics(self.geom, &e.cfg, &e.base, &e.mass, &(e.torque + contact), self.gravity);
         let (t1_x_axis, _) = e.cfg.base_axes();
@@ -443,6 +444,8 @@ impl PointWatch {
 /// The head–neck model, ready to be stepped once initialized.
 #[derive(Clone, Debug, PartialEq)]
 pub struct HeadNeck {
+    /// Set before [`HeadNeck::initialize`], which reads them (and forgets the last evaluated
+    /// point, which depends on them).
     pub params: Parameters,
     geometry: Geometry,
     pulses: Option<PulseLibrary>,
