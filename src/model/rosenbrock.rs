@@ -210,7 +210,7 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::{Matrix2, Vector2};
+    use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
     /// The exact Jacobian of a linear problem, factorized by inversion.
     struct Exact {
@@ -269,6 +269,61 @@ mod tests {
             let order = (pair[0] / pair[1]).log2();
             println!("h = {}: error {:.3e}, observed order {order:.3}", 0.01 / 2f64.powi(k as i32 + 1), pair[1]);
             assert!(order > 2.8 && order < 3.3, "order {order}");
+        }
+    }
+
+    /// (g·I − J)⁻¹ for a fixed approximate J of three states, ∂f/∂t taken as zero.
+    struct Approximate {
+        j: Matrix3<f64>,
+        inv: Matrix3<f64>,
+    }
+    impl Linearization<3> for Approximate {
+        fn factor(&mut self, g: f64) -> bool {
+            match (Matrix3::identity() * g - self.j).try_inverse() {
+                Some(m) => {
+                    self.inv = m;
+                    true
+                }
+                None => false,
+            }
+        }
+        fn solve(&self, r: &Vector3<f64>, _w: f64) -> Vector3<f64> {
+            self.inv * r
+        }
+    }
+
+    /// The W-method property the chain relies on: order 3 with a matrix that is not the Jacobian.
+    /// A forced damped pendulum x'' = −ω² sin x − c x' + cos 3t with a third state integrating
+    /// its acceleration (as v_rel integrates q̈), stepped with the linear part only (sin x taken as
+    /// x, the third state's row as the acceleration's, no ∂f/∂t): fixed-step errors at t = 2
+    /// against Dormand–Prince at 1e-13 fall as h³.
+    #[test]
+    fn keeps_order_three_with_an_approximate_jacobian() {
+        let (omega2, c) = (49.0, 3.0);
+        let accel = |t: f64, y: &Vector3<f64>| -omega2 * y[0].sin() - c * y[1] + (3.0 * t).cos();
+        let mut f = |t: f64, y: &Vector3<f64>| Vector3::new(y[1], accel(t, y), accel(t, y));
+        let j = Matrix3::new(0.0, 1.0, 0.0, -omega2, -c, 0.0, -omega2, -c, 0.0);
+        let y0 = Vector3::new(1.2, 0.0, 0.0);
+        let reference = {
+            let tol = Tolerance { relative: 1e-13, absolute: Vector3::repeat(1e-13) };
+            let (mut t, mut y) = (0.0, y0);
+            let mut dydt = f(0.0, &y);
+            crate::model::integrator::Dopri5::new(1e-4, 1e-2).advance(&mut f, &tol, &mut t, &mut y, &mut dydt, 2.0, |_, _, _| true).unwrap();
+            y
+        };
+        let mut errors = Vec::new();
+        for &h in &[0.02, 0.01, 0.005, 0.0025] {
+            let tol = Tolerance { relative: 1e30, absolute: Vector3::repeat(1.0) };
+            let (mut t, mut y) = (0.0, y0);
+            let mut dydt = f(0.0, &y);
+            let mut lin = |_t: f64, _y: &Vector3<f64>| Approximate { j, inv: Matrix3::zeros() };
+            Ros34pw2::new(h, h).advance(&mut f, &mut lin, &tol, &mut t, &mut y, &mut dydt, 2.0, |_, _, _| true).unwrap();
+            errors.push((y - reference).amax());
+        }
+        for (k, pair) in errors.windows(2).enumerate() {
+            let order = (pair[0] / pair[1]).log2();
+            println!("h = {}: error {:.3e}, observed order {order:.3}", 0.02 / 2f64.powi(k as i32 + 1), pair[1]);
+            assert!(order > 2.7 && order < 3.4, "order {order}");
         }
     }
 
