@@ -277,6 +277,18 @@ def summary(fmu_points, mj_points):
         exact, at_first = mujoco_at(how)
         print(f"  {label:38s}: FMU {t * 1e3:6.3f} ms, MuJoCo {exact * 1e3:6.3f} ms at {AIM:.1%} / {at_first * 1e3:6.3f} ms at 1/{first['n']} ms: "
               f"ratio {t / exact:.3f} / {t / at_first:.3f}")
+    # Matched accuracy: MuJoCo at the FMU's own error rather than at the aim.
+    f = ours["native"]
+    within = [p for p in mj_points if p["error"] <= f["error"]]
+    if within:
+        m = min(within, key=lambda p: p["native"])
+        where, ratio = f"dt 1/{m['n']} ms, error {m['error']:.1e}", f"{f['native'] / m['native']:.3f}"
+    else:
+        m = min(mj_points, key=lambda p: p["error"])
+        where = f"not reached on the grid: at its most accurate point, dt 1/{m['n']} ms, error {m['error']:.1e}, still less accurate"
+        ratio = f"< {f['native'] / m['native']:.3f}"
+    print(f"at the FMU's own accuracy ({f['error']:.1e} of peak), native vs native: FMU {f['native'] * 1e3:.3f} ms, "
+          f"MuJoCo {m['native'] * 1e3:.3f} ms ({where}): ratio {ratio}")
     return [theirs["native"][1], theirs["python"][1]]
 
 
