@@ -1,5 +1,5 @@
 """The C ABI as any importer sees it: the state machine, bad arguments, logging, saved states.
-Checklist items C3–C12 of ../shared/spec/fmi-checklist.md."""
+Checklist items C3–C12 (docs/conformance.md)."""
 
 import ctypes as C
 import math
