@@ -49,10 +49,7 @@ def read_x0(path):
     record (its result's start values)."""
     data = json.loads(Path(path).read_text())
     values = data["result"]["start_values"] if "result" in data else data
-    missing = [name for name, _, _ in calibration.PARAMETERS if name not in values]
-    if missing:
-        raise ValueError(f"no value for {', '.join(missing)}")
-    return {name: float(values[name]) for name, _, _ in calibration.PARAMETERS}
+    return calibration.calibrated_values(values)
 
 
 def subject_names(case):

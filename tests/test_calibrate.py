@@ -67,6 +67,32 @@ def test_bad_input_is_refused_before_any_evaluation(fmu_path, tmp_path, case):
     assert PROGRESS not in done.stderr and not out.exists()
 
 
+@pytest.mark.parametrize("record", ["calibration.json", "calibration-start-point.json", "calibration-nbdl.json",
+                                    "calibration-subaxial-x0.json", "calibration-subaxial.json"])
+def test_every_record_the_docs_start_from_is_a_start_point(record):
+    """--x0 takes the project's records, also those written before a parameter joined the law: that
+    parameter starts at its neutral value, the rest at the record's."""
+    sys.path.insert(0, str(ROOT / "scripts"))
+    from calibrate import read_x0
+    data = json.loads((ROOT / "docs" / "validation" / record).read_text())
+    values = data["result"]["start_values"] if "result" in data else data
+    x0 = read_x0(ROOT / "docs" / "validation" / record)
+    print(record, x0)
+    assert list(x0) == [name for name, _, _ in calibration.PARAMETERS]
+    for name, value in x0.items():
+        assert value == float(values[name]) if name in values else value == calibration.NEUTRAL[name], name
+
+
+def test_a_start_point_without_a_calibrated_parameter_is_refused(fmu_path, tmp_path):
+    values = json.loads((ROOT / "docs" / "validation" / "calibration-subaxial-x0.json").read_text())
+    del values["rom.onset"]
+    x0 = tmp_path / "x0.json"
+    x0.write_text(json.dumps(values))
+    done = calibrate("--x0", x0, "--fmu", fmu_path, out=tmp_path / "out.json")
+    assert done.returncode != 0 and f"--x0 {x0}: no value for rom.onset" in done.stderr
+    assert not (tmp_path / "out.json").exists() and PROGRESS not in done.stderr
+
+
 def test_candidates_the_fmu_rejects_are_counted_and_listed_with_its_message(fmu_path, tmp_path):
     # A joint limit of 0.01 rad: every candidate leaves the model's validity within ~30 ms.
     start = dict(validation.cadaver_start_values(), jointAngleLimit=0.01)

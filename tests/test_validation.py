@@ -46,12 +46,9 @@ def test_fmu_defaults_are_the_calibrated_and_estimated_values(fmu_path):
     md = read_model_description(str(fmu_path))
     start = {v.name: v.start for v in md.modelVariables if v.start is not None}
     cadaver = validation.cadaver_start_values()
-    calibrated = json.loads((DOCS / "calibration.json").read_text())["result"]["start_values"]
-    # Parameters added to the law after that run keep the value that leaves the law it calibrated.
-    neutral = {"stiffness.flexion.subaxialFactor": 1.0}
-    for name, _, _ in calibration.PARAMETERS:
+    calibrated = calibration.calibrated_values(json.loads((DOCS / "calibration.json").read_text())["result"]["start_values"])
+    for name, value in calibrated.items():
         assert float(start[name]) == cadaver[name], name
-        value = calibrated[name] if name in calibrated else neutral[name]
         assert abs(cadaver[name] - value) <= 5e-4 * abs(value), name
     estimate = json.loads((DOCS / "peak-damping-estimate.json").read_text())
     assert float(start["damping.peak"]) == estimate["damping.peak"]

@@ -47,6 +47,19 @@ PARAMETERS = [
     ("stiffness.flexion.subaxialFactor", 1.0, 12.0),
 ]
 
+# Parameters added to the law after older calibration records were written, with the value that
+# leaves the law those records calibrated.
+NEUTRAL = {"stiffness.flexion.subaxialFactor": 1.0}
+
+
+def calibrated_values(values):
+    """{parameter: value} for every calibrated parameter from `values` (a record's start values),
+    a parameter the record predates taking its NEUTRAL value; ValueError naming any other gap."""
+    missing = [name for name, _, _ in PARAMETERS if name not in values and name not in NEUTRAL]
+    if missing:
+        raise ValueError(f"no value for {', '.join(missing)}")
+    return {name: float(values[name]) if name in values else NEUTRAL[name] for name, _, _ in PARAMETERS}
+
 # The other aim of the head angle and retraction: this share of the corridor's span inside it.
 INSIDE_AIM = 0.90
 AIM_MARGIN = 0.005
