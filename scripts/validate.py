@@ -199,13 +199,16 @@ def nbdl_intro():
     return ["# NBDL 15 g frontal: seven volunteers, the shipped volunteer configuration", "",
             "Data: `data/nbdl1972-15g-frontal/` (Ewing and Thomas 1972; provenance and licence in its README). The model "
             "runs in its **volunteer configuration, the FMU's shipped defaults** (with `pulse` = 0, so the T1 inputs alone "
-            "drive it): the prediction a user gets. Its flexion branch is the rear-impact calibration's, which the Stemper "
-            "data hardly load; the aims below are missed, and the tests say so (`tests/test_nbdl.py`, strict xfail). A "
-            "calibration on the NBDL and Stemper data together (four subjects fitted, three held out) found no joint law of "
-            "this form that holds on both: a flexion stiffness in the measured range brings the peak flexion within 1-4° "
-            "on average and the volunteers inside their ranges of motion, at the cost of the cadaver's rear-impact head "
-            "angle ratings (0.907 / 0.821 down to about 0.75 / 0.70). The trade-off, its front and the commands are in "
-            "docs/model.md (\"Frontal and rear together\"; `calibration-nbdl.json`, `calibration-front.png` here).", "",
+            "drive it): the prediction a user gets. Beside it, **before**: the defaults as they were before the subaxial "
+            "flexion weight (`stiffness.flexion.subaxialFactor` 1: one flexion weight at every joint, the rear-impact "
+            "calibration's flexion branch, which the Stemper data hardly load). The shipped weight, 2.27, comes from a "
+            "calibration on the NBDL and Stemper data together (four subjects fitted, three held out; "
+            "`calibration-subaxial.json` here): it brings the peak flexion to the subjects' on average and every volunteer "
+            "inside the ranges of motion, for 0.006–0.007 of the cadaver's rear-impact head angle ratings; it costs the "
+            "timing: the peak comes earlier and the head returns much sooner than the subjects' (figures below). The "
+            "aims it still misses are strict xfails in `tests/test_nbdl.py`. The trade-offs, the fronts and the commands are in "
+            "docs/model.md (\"Frontal and rear together\", \"Flexion distributed along the neck\"; "
+            "`calibration-nbdl.json`, `calibration-front.png` here).", "",
             "## NBDL: frames and signs", "",
             "The files state no frames. Established from the data (`.venv/bin/python scripts/check_nbdl_frames.py` prints "
             "the evidence; `tests/test_nbdl.py::test_the_displacements_are_the_double_integrals_of_the_accelerations` "
@@ -272,14 +275,16 @@ def subjects_cases(selected, out, fmu):
     for case in selected:
         corridors = nbdl_corridors(case)
         scores, runs = subjects.score(case, fmu=fmu, corridors=corridors)
+        before_scores, before_runs = subjects.score(case.as_before(), fmu=fmu) if case.before else (None, None)
         name = subjects_report.slug(case.name)
         figures = {}
         for channel in case.channels:
             figures[channel] = f"{name}_{channel}.png"
-            subjects_report.figure(case, channel, runs, corridors, out / figures[channel])
-        (out / f"{name}-scores.json").write_text(json.dumps(scores, indent=2) + "\n")
+            subjects_report.figure(case, channel, runs, corridors, out / figures[channel], before_runs)
+        record = dict(scores, before=dict(before_scores, label=case.before.label)) if case.before else scores
+        (out / f"{name}-scores.json").write_text(json.dumps(record, indent=2) + "\n")
         configuration = "start values " + json.dumps(case.start_values) + (f"; {case.notes}" if case.notes else "")
-        lines += subjects_report.section(case, scores, figures, configuration)
+        lines += subjects_report.section(case, scores, figures, configuration, before_scores)
         print(f"{case.name}: mean ISO/TS 18571 over subjects and channels "
               f"{np.mean(list(scores['mean'].values())):.3f}")
     return lines

@@ -72,8 +72,11 @@ def test_bad_input_is_refused_before_any_evaluation(fmu_path, tmp_path, case):
 def test_every_record_the_docs_start_from_is_a_start_point(record):
     """--x0 takes the project's records, also those written before a parameter joined the law: that
     parameter starts at its neutral value, the rest at the record's."""
-    sys.path.insert(0, str(ROOT / "scripts"))
-    from calibrate import read_x0
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("calibrate", CALIBRATE)
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    read_x0 = script.read_x0
     data = json.loads((ROOT / "docs" / "validation" / record).read_text())
     values = data["result"]["start_values"] if "result" in data else data
     x0 = read_x0(ROOT / "docs" / "validation" / record)

@@ -27,6 +27,11 @@ def test_the_project_case_files_load():
     nbdl_case = loaded["nbdl.toml"]
     assert nbdl_case.kind == "subjects" and len(nbdl_case.subjects) == 7 and nbdl_case.start_values == {"pulse": 0}
     assert set(nbdl_case.inputs) == {"T1.ax", "T1.alpha"}  # T1_z_accel is not used (docs/validation)
+    # The report's "before": the defaults before the subaxial flexion weight, the same subjects.
+    before = nbdl_case.as_before()
+    assert nbdl_case.before.start_values == {"stiffness.flexion.subaxialFactor": 1.0, "damping.peak": 9.295}
+    assert before.start_values == {"pulse": 0, "stiffness.flexion.subaxialFactor": 1.0, "damping.peak": 9.295}
+    assert before.subjects == nbdl_case.subjects and before.before is None
 
 
 BAD = [
@@ -41,6 +46,12 @@ BAD = [
     ('name = "x"\nstop_time_s = 0.1\n[input]\npulse = 1\n[corridors]\nfile = "{stemper}"\n[channels.nothing]\nmodel = "head.angleRelT1"\nunit = "deg"\n',
      "has no corridor for channel(s) nothing"),
     ("name = [\n", "is not TOML"),
+    ('name = "x"\nstop_time_s = 0.1\n[input]\npulse = 1\n[corridors]\nfile = "{stemper}"\n[channels.head_rel_T1_angle]\nmodel = "head.angleRelT1"\nunit = "deg"\n'
+     '[before]\nlabel = "earlier"\nstart_values = { "stiffness.scale" = 1.0 }\n', "[before] belongs to a subjects case"),
+    ('name = "x"\nstop_time_s = 0.1\n[input]\npulse = 1\n[corridors]\nfile = "{stemper}"\n[channels.head_rel_T1_angle]\nmodel = "head.angleRelT1"\nunit = "deg"\n[before]\nstart_values = { "stiffness.scale" = 1.0 }\n',
+     "[before] needs 'label'"),
+    ('name = "x"\nstop_time_s = 0.1\n[input]\npulse = 1\n[corridors]\nfile = "{stemper}"\n[channels.head_rel_T1_angle]\nmodel = "head.angleRelT1"\nunit = "deg"\n[before]\nlabel = "earlier"\nstart_values = { "stiffness.scal" = 1.0 }\n',
+     "[before] start_values: stiffness.scal not a parameter of the FMU"),
 ]
 
 

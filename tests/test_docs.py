@@ -228,8 +228,8 @@ def test_the_validation_scores_quoted_are_the_reports_and_missed_aims_say_so():
     model = r"head angle {n} \(1.8 m/s\) and {n} \(2.6 m/s\), retraction\n{n} and {n}"
     check("docs/model.md", model, *head, *retraction)
     check("docs/model.md", r"segmental angles {n}–{n} \(aim", min(segmental), max(segmental))
-    # The one aim missed today is the 2.6 m/s retraction: both pages say so, and no other.
-    assert missed == ["2.6 m/s head_rel_T1_retraction_x"]
-    assert "the 2.6 m/s retraction missing its aim of 0.82" in (ROOT / "README.md").read_text()
-    assert "the aim of 0.82 missed at 2.6 m/s" in (ROOT / "docs" / "model.md").read_text()
+    # The aims missed today are the 2.6 m/s head angle and retraction: both pages say so, and no other.
+    assert missed == ["2.6 m/s head_rel_T1_angle", "2.6 m/s head_rel_T1_retraction_x"]
+    assert "the 2.6 m/s head angle and retraction missing their aim of 0.82" in (ROOT / "README.md").read_text()
+    assert "the aim of 0.82 missed at 2.6 m/s by both" in (ROOT / "docs" / "model.md").read_text()
     assert min(segmental) >= aim_of("C2-C3_segmental_angle")  # "aim 0.6: met" on both pages

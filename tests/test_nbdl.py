@@ -1,6 +1,7 @@
 """The NBDL 15 g frontal case (issue 15): the frames read from the data, the T1 processing, the
-"before" scores of the shipped volunteer configuration against docs/validation/, and issue 15's
-aims, which the shipped defaults miss: strict xfails, so a test fails as soon as a claim changes."""
+scores of the shipped volunteer configuration and of the case's [before] configuration against
+docs/validation/, and issue 15's aims; those the shipped defaults miss are strict xfails, so a
+test fails as soon as a claim changes."""
 
 import json
 
@@ -78,37 +79,55 @@ def test_the_cfc_60_filter_passes_slow_motion_and_stops_fast():
 
 
 @pytest.fixture(scope="module")
-def before(fmu_path):
+def shipped(fmu_path):
     """The shipped volunteer configuration on the NBDL case, as scripts/validate.py runs it."""
     case = cases.load(CASE, fmu_path)
     scores, _ = subjects.score(case, fmu=fmu_path, corridors=nbdl.read_corridors(case.corridors))
     return case, scores
 
 
-def test_the_reported_scores_are_the_fmus(before):
-    case, scores = before
+@pytest.fixture(scope="module")
+def before(fmu_path):
+    """The case's [before] configuration: the defaults before the subaxial flexion weight."""
+    case = cases.load(CASE, fmu_path).as_before()
+    scores, _ = subjects.score(case, fmu=fmu_path)
+    return case, scores
+
+
+def test_the_reported_scores_are_the_fmus(shipped, before):
     claimed = json.loads(SCORES.read_text())
+    for configuration, (case, scores), report in (("shipped", shipped, claimed), ("before", before, claimed["before"])):
+        for c in case.channels:
+            print(f"{configuration}, {c}: mean ISO {scores['mean'][c]:.3f} (report {report['mean'][c]:.3f}), "
+                  f"worst {scores['worst'][c][0]:.3f} ({scores['worst'][c][1]})")
+            assert abs(scores["mean"][c] - report["mean"][c]) <= 0.002
+        assert scores["rom_exceeded"] == report["rom_exceeded"]
+    case, scores = shipped
     for c in case.channels:
-        print(f"{c}: mean ISO {scores['mean'][c]:.3f} (report {claimed['mean'][c]:.3f}), worst {scores['worst'][c][0]:.3f} "
-              f"({scores['worst'][c][1]}), average {scores['average'][c]['iso18571']['overall']:.3f}")
-        assert abs(scores["mean"][c] - claimed["mean"][c]) <= 0.002
         assert abs(scores["average"][c]["iso18571"]["overall"] - claimed["average"][c]["iso18571"]["overall"]) <= 0.002
-    assert scores["rom_exceeded"] == claimed["rom_exceeded"]
 
 
-def test_the_readme_quotes_the_before_figures(before):
-    case, scores = before
+def _quote_figures(configuration, case, scores):
+    """The README's NBDL sentence of one configuration ("shipped" or "before")."""
     m = scores["mean"]
-    check("README.md", r"ISO/TS 18571 {n} on head rotation relative to T1", m["head_rot_rel_T1"])
-    check("README.md", r"{n} / {n} on the head CG's x / z displacement", m["head_x_rel_T1"], m["head_z_rel_T1"])
-    check("README.md", r"{n} / {n} / {n} on its x, z and angular accelerations", m["head_x_accel"], m["head_z_accel"], m["head_alpha"])
-    check("README.md", r"relative to T1 \+?{n}° above the subjects' on average", subjects.peak_figures(case, scores)["bias"])
+    p = subjects.peak_figures(case, scores)
     exceeded = sum(scores["rom_exceeded"].values())
-    check("README.md", r"`ROM.exceeded` in {n} of the {n}\s+uninjured", exceeded, len(scores["rom_exceeded"]))
+    sentence = (configuration + r": ISO/TS 18571 {n} on head rotation relative to T1 \(aim 0.85\), {n} / {n} on the head "
+                r"CG's x / z displacement relative to T1 \(aim 0.80\), {n} / {n} / {n} on its x, z and angular accelerations "
+                r"\(aim 0.70\); peak head flexion relative to T1 \+?{n}° from the subjects' on average \(mean absolute error {n}°\), "
+                r"`ROM.exceeded` in {n} of the {n}")
+    check("README.md", sentence.replace(" ", r"\s+"),
+          m["head_rot_rel_T1"], m["head_x_rel_T1"], m["head_z_rel_T1"], m["head_x_accel"], m["head_z_accel"], m["head_alpha"],
+          p["bias"], p["mean_abs_error"], exceeded, len(scores["rom_exceeded"]))
 
 
-def _mean(before, channels):
-    case, scores = before
+def test_the_readme_quotes_the_shipped_and_before_figures(shipped, before):
+    _quote_figures("shipped", *shipped)
+    _quote_figures("before", *before)
+
+
+def _mean(shipped, channels):
+    case, scores = shipped
     return {c: scores["mean"][c] for c in channels}
 
 
@@ -116,50 +135,57 @@ MISSED = pytest.mark.xfail(strict=True, reason="issue 15: the shipped volunteer 
 
 
 @MISSED
-def test_aim_head_rotation_relative_to_t1(before):
-    got = _mean(before, ["head_rot_rel_T1"])
+def test_aim_head_rotation_relative_to_t1(shipped):
+    got = _mean(shipped, ["head_rot_rel_T1"])
     print(got)
     assert got["head_rot_rel_T1"] >= 0.85
 
 
 @MISSED
-def test_aim_head_x_displacement_relative_to_t1(before):
-    got = _mean(before, ["head_x_rel_T1"])
+def test_aim_head_x_displacement_relative_to_t1(shipped):
+    got = _mean(shipped, ["head_x_rel_T1"])
     print(got)
     assert got["head_x_rel_T1"] >= 0.80
 
 
-def test_aim_head_z_displacement_relative_to_t1_is_met(before):
-    """The one rating aim the shipped defaults reach (docs/validation/README.md)."""
-    got = _mean(before, ["head_z_rel_T1"])
+@MISSED
+def test_aim_head_z_displacement_relative_to_t1(shipped):
+    """Met before the subaxial flexion weight (0.805), missed with it (docs/validation/README.md)."""
+    got = _mean(shipped, ["head_z_rel_T1"])
     print(got)
     assert got["head_z_rel_T1"] >= 0.80
 
 
 @MISSED
-def test_aim_head_z_and_angular_accelerations(before):
-    got = _mean(before, ["head_z_accel", "head_alpha"])
+def test_aim_head_z_and_angular_accelerations(shipped):
+    got = _mean(shipped, ["head_z_accel", "head_alpha"])
     print(got)
     assert min(got.values()) >= 0.70
 
 
-def test_aim_head_x_acceleration_is_met(before):
-    got = _mean(before, ["head_x_accel"])
+def test_aim_head_x_acceleration_is_met(shipped):
+    got = _mean(shipped, ["head_x_accel"])
     print(got)
     assert got["head_x_accel"] >= 0.70
 
 
-@MISSED
-def test_aim_peak_flexion_bias_and_error(before):
-    case, scores = before
+def test_aim_peak_flexion_bias_is_met(shipped):
+    case, scores = shipped
     p = subjects.peak_figures(case, scores)
-    print(f"peak head flexion relative to T1: bias {p['bias']:+.1f} deg, mean absolute error {p['mean_abs_error']:.1f} deg")
-    assert abs(p["bias"]) <= case.aims["peak_bias"] and p["mean_abs_error"] <= case.aims["peak_mean_abs_error"]
+    print(f"peak head flexion relative to T1: bias {p['bias']:+.1f} deg")
+    assert abs(p["bias"]) <= case.aims["peak_bias"]
 
 
 @MISSED
-def test_aim_rom_exceeded_in_at_most_one_subject(before):
-    case, scores = before
+def test_aim_peak_flexion_mean_absolute_error(shipped):
+    case, scores = shipped
+    p = subjects.peak_figures(case, scores)
+    print(f"peak head flexion relative to T1: mean absolute error {p['mean_abs_error']:.1f} deg")
+    assert p["mean_abs_error"] <= case.aims["peak_mean_abs_error"]
+
+
+def test_aim_rom_exceeded_in_at_most_one_subject_is_met(shipped):
+    case, scores = shipped
     exceeded = sum(scores["rom_exceeded"].values())
     print(f"ROM.exceeded in {exceeded} of {len(scores['rom_exceeded'])}")
     assert exceeded <= case.aims["rom_exceeded_at_most"]
@@ -168,20 +194,21 @@ def test_aim_rom_exceeded_in_at_most_one_subject(before):
 SUBAXIAL = ROOT / "docs" / "validation" / "calibration-subaxial.json"
 
 
-@pytest.mark.parametrize("configuration", ["the shipped defaults", "its subaxial flexion weight alone", "the whole result"])
+@pytest.mark.parametrize("configuration", ["the defaults before", "the shipped defaults", "the whole result"])
 def test_the_subaxial_calibration_meets_the_frontal_peak_aims(fmu_path, configuration):
     """docs/model.md, "Flexion distributed along the neck": the calibration that frees the subaxial
     joints' flexion weight (with the end-range zone and the tone) on Stemper and four NBDL subjects.
-    Over all seven subjects, each driven by its own T1, the peak flexion bias and ROM.exceeded aims
-    are met, by the weight alone (the rest as shipped) as by the whole result; the Stemper headline
-    ratings and the mean absolute error are reported, beside the shipped defaults' (the docs quote
-    them all)."""
+    The shipped defaults adopt its weight alone; over all seven subjects, each driven by its own T1,
+    they meet the peak flexion bias and ROM.exceeded aims, as the whole result does and the defaults
+    before the weight did not; the Stemper headline ratings and the mean absolute error are
+    reported (the docs quote them all)."""
     from dataclasses import replace
     from headneck_tools import validation
     fitted = json.loads(SUBAXIAL.read_text())["result"]["start_values"]
     name = "stiffness.flexion.subaxialFactor"
-    values = {"the shipped defaults": {}, "its subaxial flexion weight alone": {name: fitted[name]}}.get(configuration, fitted)
+    assert validation.cadaver_start_values()[name] == fitted[name]
     case = cases.load(CASE, fmu_path)
+    values = {"the defaults before": case.before.start_values, "the shipped defaults": {}}.get(configuration, fitted)
     case = replace(case, start_values=dict(case.start_values, **values))
     scores, _ = subjects.score(case, fmu=fmu_path, iso=False)
     p = subjects.peak_figures(case, scores)
@@ -192,12 +219,9 @@ def test_the_subaxial_calibration_meets_the_frontal_peak_aims(fmu_path, configur
     print(f"{configuration}: NBDL peak flexion bias {p['bias']:+.1f} deg, mean absolute error {p['mean_abs_error']:.1f} deg, "
           f"ROM.exceeded {exceeded} of {len(scores['rom_exceeded'])}; Stemper head angle {angle[0]:.3f} / {angle[1]:.3f}, "
           f"retraction {retraction[0]:.3f} / {retraction[1]:.3f}")
-    label = {"its subaxial flexion weight alone": "the weight alone"}.get(configuration, configuration)
-    check("docs/model.md", rf"\| {label}[^|]*\| {{n}} / {{n}} \| {{n}} / {{n}} \| \+?{{n}}°, {{n}}°, {{n}} of 7 \|",
+    check("docs/model.md", rf"\| {configuration}[^|]*\| {{n}} / {{n}} \| {{n}} / {{n}} \| \+?{{n}}°, {{n}}°, {{n}} of 7 \|",
           angle[0], angle[1], retraction[0], retraction[1], p["bias"], p["mean_abs_error"], exceeded)
-    if label == "the weight alone":
-        check("README.md", r"peak flexion bias {n}° and `ROM.exceeded` in none of the seven, for a rear-impact head angle of\s+{n} / {n}",
-              p["bias"], angle[0], angle[1])
-        assert exceeded == 0
-    if configuration != "the shipped defaults":  # which miss them: the strict xfails above
-        assert abs(p["bias"]) <= case.aims["peak_bias"] and exceeded <= case.aims["rom_exceeded_at_most"]
+    if configuration == "the defaults before":
+        check("README.md", r"for a rear-impact head angle of {n} / {n} and retraction {n} / {n}", *angle, *retraction)
+    met = abs(p["bias"]) <= case.aims["peak_bias"] and exceeded <= case.aims["rom_exceeded_at_most"]
+    assert met == (configuration != "the defaults before")

@@ -46,7 +46,11 @@ def test_fmu_defaults_are_the_calibrated_and_estimated_values(fmu_path):
     md = read_model_description(str(fmu_path))
     start = {v.name: v.start for v in md.modelVariables if v.start is not None}
     cadaver = validation.cadaver_start_values()
-    calibrated = calibration.calibrated_values(json.loads((DOCS / "calibration.json").read_text())["result"]["start_values"])
+    record = lambda name: json.loads((DOCS / name).read_text())["result"]["start_values"]  # noqa: E731
+    # The rear-impact calibration's law, with the subaxial flexion weight of the calibration on
+    # both data sets (its other values are not adopted: docs/model.md, "Flexion distributed along the neck").
+    calibrated = dict(calibration.calibrated_values(record("calibration.json")),
+                      **{"stiffness.flexion.subaxialFactor": record("calibration-subaxial.json")["stiffness.flexion.subaxialFactor"]})
     for name, value in calibrated.items():
         assert float(start[name]) == cadaver[name], name
         assert abs(cadaver[name] - value) <= 5e-4 * abs(value), name
@@ -63,8 +67,10 @@ def shipped(fmu_path):
 
 # The aims of docs/validation/README.md: ISO/TS 18571 per channel (validation.AIMS, from the case files) and, for the
 # head angle and retraction, the share of the corridor's span inside the corridor (calibration.INSIDE_AIM).
-KNOWN_MISSES = {("2.6 m/s", "head_rel_T1_retraction_x"): "ISO 0.815 against the aim of 0.82, stated as missed in README "
-                "and docs/validation/README.md"}
+KNOWN_MISSES = {("2.6 m/s", "head_rel_T1_retraction_x"): "ISO 0.814 against the aim of 0.82, stated as missed in README "
+                "and docs/validation/README.md",
+                ("2.6 m/s", "head_rel_T1_angle"): "ISO 0.815 against the aim of 0.82 since the subaxial flexion weight "
+                "(0.821 before), stated as missed in README and docs/validation/README.md"}
 AIM_CASES = [(case, q) for case in validation.CASES for q in validation.CHANNELS]
 
 

@@ -16,7 +16,7 @@ import json
 import math
 import re
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -114,10 +114,22 @@ class Case:
     inputs: dict = field(default_factory=dict)
     aims: dict = field(default_factory=dict)
     notes: str = ""
+    before: "Before" = None       # subjects case: an earlier configuration reported beside this one
 
     @property
     def kind(self):
         return "subjects" if self.subjects is not None else "corridors"
+
+    def as_before(self):
+        """This case in its [before] configuration: the same subjects with the earlier start values."""
+        return replace(self, start_values=dict(self.start_values, **self.before.start_values), before=None)
+
+
+@dataclass
+class Before:
+    """A subjects case's [before]: what the configuration was, and the start values that make it."""
+    label: str
+    start_values: dict
 
 
 def _resolve(base, value):
@@ -153,7 +165,7 @@ def load(path, fmu=None, require_corridors=True):
         raise bad(f"is not TOML ({e})") from None
     base = path.parent
     allowed = {"name", "title", "notes", "start_values", "stop_time_s", "window_ms", "input", "corridors", "subjects",
-               "inputs", "channels", "aims"}
+               "inputs", "channels", "aims", "before"}
     unknown = set(data) - allowed
     if unknown:
         raise bad(f"unknown key(s) {', '.join(sorted(unknown))} (allowed: {', '.join(sorted(allowed))})")
@@ -175,6 +187,18 @@ def load(path, fmu=None, require_corridors=True):
     wrong = [n for n in start_values if n not in parameters]
     if wrong:
         raise bad(f"start_values: {', '.join(wrong)} not a parameter of the FMU")
+    before = data.get("before")
+    if before is not None:
+        if not isinstance(before, dict) or set(before) != {"label", "start_values"} or not isinstance(before["label"], str) \
+                or not isinstance(before["start_values"], dict) or not before["start_values"]:
+            raise bad("[before] needs 'label' (what the earlier configuration was) and 'start_values' (a table of the "
+                      "parameters it sets otherwise)")
+        wrong = [n for n in before["start_values"] if n not in parameters]
+        if wrong:
+            raise bad(f"[before] start_values: {', '.join(wrong)} not a parameter of the FMU")
+        if "subjects" not in data:
+            raise bad("[before] belongs to a subjects case (a corridor case reports one configuration)")
+        before = Before(before["label"], before["start_values"])
     stop = data["stop_time_s"]
     if not isinstance(stop, (int, float)) or not 0 < stop <= 10:
         raise bad(f"stop_time_s {stop!r} is not a number in (0, 10]")
@@ -214,7 +238,7 @@ def load(path, fmu=None, require_corridors=True):
         channels[name] = Channel(name, model, spec["unit"], spec.get("label", name), measured, aim)
 
     case = Case(path, data["name"], data.get("title", data["name"]), start_values, float(stop), window, channels,
-                notes=data.get("notes", ""), aims=data.get("aims", {}))
+                notes=data.get("notes", ""), aims=data.get("aims", {}), before=before)
     if not subjects_case:
         spec = data["input"]
         if not isinstance(spec, dict) or set(spec) != {"pulse"} and set(spec) != {"table"}:

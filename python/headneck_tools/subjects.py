@@ -69,7 +69,8 @@ def rate(case, reference, model, iso=True):
         ref_peak, ref_time = peak(t_ref[inside_ref], ref[inside_ref])
         model_peak, model_time = peak(model["time"][inside], model[name][inside])
         out[name] = {"peak": {"model": model_peak, "model_time_ms": 1e3 * model_time, "reference": ref_peak,
-                              "reference_time_ms": 1e3 * ref_time, "error": model_peak - ref_peak}}
+                              "reference_time_ms": 1e3 * ref_time, "error": model_peak - ref_peak},
+                     "window_end": {"model": float(model[name][inside][-1]), "reference": float(ref[inside_ref][-1])}}
         if iso:
             out[name]["iso18571"] = iso18571(t_ref, ref, model["time"], model[name], w)
     return out
@@ -117,11 +118,16 @@ def score(case, fmu=FMU_PATH, corridors=None, iso=True):
 
 def peak_figures(case, scores):
     """The peak aims' figures over subjects of the case's [aims] peak_channel: mean bias, mean
-    absolute error, each subject's (model, own) peak."""
+    absolute error, each subject's (model, own) peak and its time, the mean peak time difference,
+    and the (model, subjects) means at the window's end."""
     c = case.aims["peak_channel"]
     pairs = {n: (s[c]["peak"]["model"], s[c]["peak"]["reference"]) for n, s in scores["subjects"].items()}
+    times = {n: (s[c]["peak"]["model_time_ms"], s[c]["peak"]["reference_time_ms"]) for n, s in scores["subjects"].items()}
+    ends = np.array([(s[c]["window_end"]["model"], s[c]["window_end"]["reference"]) for s in scores["subjects"].values()])
     errors = np.array([m - r for m, r in pairs.values()])
-    return {"channel": c, "bias": float(errors.mean()), "mean_abs_error": float(np.abs(errors).mean()), "peaks": pairs}
+    return {"channel": c, "bias": float(errors.mean()), "mean_abs_error": float(np.abs(errors).mean()), "peaks": pairs,
+            "peak_times_ms": times, "time_bias_ms": float(np.mean([m - r for m, r in times.values()])),
+            "window_end_means": tuple(map(float, ends.mean(axis=0)))}
 
 
 def peak_shortfalls(case, scores):

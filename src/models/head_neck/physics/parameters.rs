@@ -43,8 +43,10 @@ pub struct Parameters {
 
 impl Default for Parameters {
     /// The paper's volunteer (scale 0.75, muscle activity on) on the project's calibrated cadaver
-    /// curve and passive damping (docs/validation/calibration.json); the active peak is an
-    /// estimate (docs/validation/peak-damping-estimate.json). Provenance table: docs/model.md.
+    /// curve and passive damping (docs/validation/calibration.json), the subaxial flexion weight
+    /// calibrated on rear and frontal data together (docs/validation/calibration-subaxial.json);
+    /// the active peak is an estimate (docs/validation/peak-damping-estimate.json). Provenance
+    /// table: docs/model.md.
     fn default() -> Self {
         Parameters {
             stiffness: Stiffness {
@@ -56,7 +58,7 @@ impl Default for Parameters {
             },
             damping: Damping {
                 passive: 0.7524480223141776,
-                peak: 9.295,
+                peak: 9.371,
                 t_on: 0.075,
                 t_peak: 0.100,
                 t_hold: 0.150,
@@ -74,7 +76,7 @@ impl Default for Parameters {
             tone_factor: 2.859713173826009,
             range_of_motion: RangeOfMotion::default(),
             level_specific_stiffness: true,
-            subaxial_flexion_factor: 1.0,
+            subaxial_flexion_factor: 2.272093908131872,
             paper_model: false,
             contact: ContactParameters::default(),
         }
