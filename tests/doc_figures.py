@@ -43,5 +43,6 @@ def check(path, pattern, *values):
     """Fails unless the figures of `pattern` in `path` are `values`, each to its printed digits."""
     texts = quoted(path, pattern)
     assert len(texts) == len(values), (pattern, texts, values)
-    for text, value in zip(texts, values):
-        assert as_quoted(value, text) == _normalized(text), f"{path}: quotes {text} where the measurement is {value!r} ({pattern!r})"
+    stale = [f"{text} where the measurement is {value!r} ({as_quoted(value, text)})" for text, value in zip(texts, values)
+             if as_quoted(value, text) != _normalized(text)]
+    assert not stale, f"{path}: quotes {'; '.join(stale)} ({pattern!r})"

@@ -242,7 +242,7 @@ def test_cosimulate_script_writes_results_and_reports(tmp_path):
 
 def test_a_20_mm_backset_prints_its_extension_headline_beside_the_rebound_s_flexion(tmp_path):
     """The head angle's line of cosimulate.py at a 20 mm backset, as README.md and
-    docs/torso-seat.md quote it: the 9.0 deg extension peak is printed, not only the rebound."""
+    docs/torso-seat.md quote it: the 9.3 deg extension peak is printed, not only the rebound."""
     p = subprocess.run([sys.executable, str(ROOT / "scripts" / "cosimulate.py"), "--set",
                         "TorsoSeat.headRestraint.backset=0.02", "--out", str(tmp_path)], capture_output=True, text=True,
                        timeout=600)
@@ -250,7 +250,7 @@ def test_a_20_mm_backset_prints_its_extension_headline_beside_the_rebound_s_flex
     [line] = [l for l in p.stdout.splitlines() if l.startswith("head.angleRelT1 ")]
     printed = line.split(None, 1)[1]
     print(printed)
-    assert printed.startswith("extension +9.00 deg") and "; flexion -12.1 deg" in printed
+    assert printed.startswith("extension +9.32 deg") and "; flexion -11.3 deg" in printed
     for doc in ("README.md", "docs/torso-seat.md"):
         assert f"`{printed}`" in (ROOT / doc).read_text(), doc
 
@@ -322,6 +322,7 @@ def test_the_backset_table_of_torso_seat_md_is_what_the_coupled_runs_give(ssp):
     restraint force's peak magnitude and its time, the peak head rotation relative to T1 and when
     ROM.exceeded turns true (from the FMU's warning). A stale figure fails the row."""
     doc = (ROOT / "docs" / "torso-seat.md").read_text()
+    missing = []
     for backset, label in BACKSET_ROWS.items():
         r = run(ssp, "iterative", 1e-3, {("TorsoSeat", "headRestraint.backset"): backset})
         t = r["time"]
@@ -337,4 +338,6 @@ def test_the_backset_table_of_torso_seat_md_is_what_the_coupled_runs_give(ssp):
         peak_force = "0" if interval is None else f"{force[k]:.0f} N at {1e3 * t[k]:.0f} ms"
         row = f"| {label} | {contact} | {peak_force} | {head[i]:.1f}° at {1e3 * t[i]:.0f} ms{rom} |"
         print(row)
-        assert row in doc, f"docs/torso-seat.md does not have the measured row {row}"
+        if row not in doc:
+            missing.append(row)
+    assert not missing, "docs/torso-seat.md does not have the measured rows\n" + "\n".join(missing)

@@ -24,9 +24,11 @@ def test_rom_exceeded_latches_with_one_warning(unpacked):
     lib, md, resources = unpacked
     s = Slave(lib, md, resources)
     try:
-        # 10 g on T1 for 100 ms (a half-sine's worth of severity, held): far past any range.
+        # 10 g forward on T1 for 100 ms (a rear impact's direction, held; no head restraint): the head
+        # extends far past the extension ranges. (Held backwards, the same 10 g flexes the head to
+        # 88 degrees relative to T1 with every joint inside its range.)
         s.start({"pulse": 0})
-        assert s.set("T1.ax", -98.1) == OK
+        assert s.set("T1.ax", 98.1) == OK
         statuses, first_true = [], None
         for i in range(400):
             if i == 100:
@@ -56,7 +58,7 @@ def test_rom_exceeded_survives_a_saved_state(unpacked):
     s = Slave(lib, md, resources)
     try:
         s.start({"pulse": 0})
-        s.set("T1.ax", -98.1)
+        s.set("T1.ax", 98.1)
         for i in range(100):
             s.step(i * 1e-3, 1e-3)
         assert rom_exceeded(s)
