@@ -126,6 +126,21 @@ def test_the_readme_quotes_the_shipped_and_before_figures(shipped, before):
     _quote_figures("before", *before)
 
 
+def test_the_docs_quote_the_timing_the_weight_costs(shipped, before):
+    """The peak's timing and the head's return at the window's end, shipped and before (README,
+    docs/model.md)."""
+    p, b = (subjects.peak_figures(*c) for c in (shipped, before))
+    model_end, subjects_end = p["window_end_means"]
+    print(f"peak time difference {p['time_bias_ms']:+.1f} ms (before {b['time_bias_ms']:+.1f} ms); at 250 ms "
+          f"{model_end:.1f} deg (before {b['window_end_means'][0]:.1f}), the subjects {subjects_end:.1f}")
+    assert p["time_bias_ms"] < 0 and b["time_bias_ms"] < 0
+    check("README.md", r"brings the peak {n} ms before the subjects'\s+on average and returns the head much sooner "
+          r"\({n}° at 250 ms against their {n}°\)", -p["time_bias_ms"], model_end, subjects_end)
+    check("docs/model.md", r"brings the peak earlier \({n} ms before the subjects' on average,\s+{n} ms with factor 1\) and "
+          r"returns the head much sooner \(at 250 ms {n}° on average against the subjects'\s+{n}°\)",
+          -p["time_bias_ms"], -b["time_bias_ms"], model_end, subjects_end)
+
+
 def _mean(shipped, channels):
     case, scores = shipped
     return {c: scores["mean"][c] for c in channels}
