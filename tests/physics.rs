@@ -68,14 +68,19 @@ fn is_sampled_maximum(name: &str) -> bool {
 }
 
 /// Largest difference of each channel between two recordings at times they share, relative to
-/// the channel's peak magnitude in `a`; returns the worst instantaneous channel and the worst
+/// the channel's peak magnitude in `a` (an Nkm case: the largest Nkm case's); returns the worst instantaneous channel and the worst
 /// running maximum.
 fn worst_relative_difference(a: &[(f64, Outputs)], b: &[(f64, Outputs)]) -> ((String, f64), (String, f64)) {
     let names = channels(&a[0].1);
+    let peaks: Vec<f64> = (0..names.len()).map(|c| a.iter().map(|(_, o)| channels(o)[c].1.abs()).fold(0.0, f64::max)).collect();
+    // The four Nkm cases are one criterion over the same normalized loads: each is measured
+    // against the largest case's peak, as a barely loaded case (NEP 0.011 on the default run,
+    // NEA 0.45) carries the loads' absolute error without their size.
+    let nkm_peak = names.iter().zip(&peaks).filter(|(n, _)| n.0.starts_with("Nkm.")).map(|(_, p)| *p).fold(0.0, f64::max);
     let mut worst = (String::new(), 0.0);
     let mut worst_max = (String::new(), 0.0);
     for (c, (name, _)) in names.iter().enumerate() {
-        let peak = a.iter().map(|(_, o)| channels(o)[c].1.abs()).fold(0.0, f64::max);
+        let peak = if name.starts_with("Nkm.") { nkm_peak } else { peaks[c] };
         if peak == 0.0 {
             continue;
         }
@@ -173,9 +178,9 @@ fn halving_the_tolerance_changes_outputs_within_the_tolerance() {
         let b = run(&mut default_case(tol / 2.0), 1e-3, 0.3);
         // The error test holds each step's local error to tol/4 of the nominal-scaled state, so
         // the global error of ~3000 steps comes out near tol: measured 0.7-0.8 tol for the
-        // channels, 1.2-1.9 tol for the running maxima (sampled at the steps, which move with
-        // the tolerance). Bounds: 2 tol and 5 tol.
-        assert_close(&format!("tolerance {tol:e} vs {:e}", tol / 2.0), &a, &b, 2.0 * tol, 5.0 * tol);
+        // channels, 0.09-0.13 tol for the running maxima (sampled at the steps, which move with
+        // the tolerance; Nkm against its largest case). Bounds: 2 tol and 0.5 tol.
+        assert_close(&format!("tolerance {tol:e} vs {:e}", tol / 2.0), &a, &b, 2.0 * tol, 0.5 * tol);
     }
 }
 
@@ -186,9 +191,9 @@ fn communication_step_does_not_change_the_outputs() {
     for h in [1e-3, 1e-2] {
         let coarse = run(&mut default_case(tol), h, 0.3);
         // The communication points only cut the internal steps (each still error-controlled):
-        // measured 1.5 tol for the channels, 1.8 tol (1 ms) and 8.0 tol (10 ms) for the running
-        // maxima, whose samples shift with the cuts. Bounds: 3 tol and 20 tol.
-        assert_close(&format!("communication step {h} s vs 0.1 ms"), &coarse, &fine, 3.0 * tol, 20.0 * tol);
+        // measured 1.4-1.5 tol for the channels, 0.36-0.37 tol (1 and 10 ms) for the running
+        // maxima, whose samples shift with the cuts. Bounds: 3 tol and 1 tol.
+        assert_close(&format!("communication step {h} s vs 0.1 ms"), &coarse, &fine, 3.0 * tol, 1.0 * tol);
     }
 }
 
