@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from headneck_tools import cli
-from headneck_tools.results import split_header
+from headneck_tools.results import read_rows
 
 ROOT = Path(__file__).resolve().parents[1]
 SSP = ROOT / "fmu" / "host" / "HeadNeckSeat.ssp"
@@ -48,13 +48,6 @@ def parse(argv):
     p.add_argument("--quick", action="store_true", help="2 backsets x 3 stiffnesses x 3 severities, for a test")
     p.add_argument("--workers", type=cli.count, default=2)
     return p.parse_args(argv)
-
-
-def read(path):
-    with open(path, newline="") as f:
-        header, *rows = list(csv.reader(f))
-    names = [split_header(h)[0] for h in header]
-    return [dict(zip(names, row)) for row in rows]
 
 
 def value(row, column):
@@ -115,7 +108,7 @@ def main(argv=None):
     print("seat_study:", " ".join(command[1:]))
     if subprocess.run(command).returncode != 0:
         sys.exit("seat_study.py: the sweep failed (see above)")
-    rows = read(table)
+    rows, _ = read_rows(table)
     figure(rows, backsets, stiffnesses, args.figure)
     print(f"seat_study: wrote {args.figure}; the sweep's table {table} and report {table.with_suffix('.html')}")
     failed = [r for r in rows if r["status"] != "ok"]

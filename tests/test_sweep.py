@@ -1,7 +1,6 @@
 """scripts/sweep.py: a sweep on a 2-worker LocalCluster equals the same cases run one after the
 other in this process, bitwise (every CSV field), and a case the FMU fails is a row with its error."""
 
-import csv
 import subprocess
 import sys
 
@@ -38,16 +37,8 @@ def sequential(fmu_path, rows=CASES):
     return out
 
 
-def read_table(out):
-    """The sweep's rows keyed by column name, the units dropped from the header, and the units."""
-    with open(out, newline="") as f:
-        header, *rows = list(csv.reader(f))
-    names, units = zip(*(results.split_header(h) for h in header))
-    return [dict(zip(names, row)) for row in rows], dict(zip(names, units))
-
-
 def check_sweep(out, expected):
-    swept, _ = read_table(out)
+    swept, _ = results.read_rows(out)
     for i, row in enumerate(expected):
         got = {k: swept[i][k] for k in row}
         print(f"case {i}: status {got['status']!r}, NICmax {got.get('NICmax')}, error {got['error'][:100]!r}")
@@ -91,7 +82,7 @@ def test_a_row_holds_each_output_s_signed_peaks_and_the_protocol_criteria_with_u
                         "--criteria", "--workers", "1", "--out", str(out)], capture_output=True, text=True, timeout=300)
     print(r.stdout, r.stderr[-500:])
     assert r.returncode == 0
-    [row], units = read_table(out)
+    [row], units = results.read_rows(out)
     declared = tools.si_units(fmu_path)
     reference = tools.simulate(fmu_path, output_interval=sweep.STEP)
     assert row["status"] == "ok"

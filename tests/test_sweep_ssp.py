@@ -4,7 +4,6 @@ driver's, a failing case is a row with its error, values are checked against eac
 anything runs, and a sweep of a few hundred cases on 2 workers prints its throughput and the
 workers' memory and ends without dask's warnings."""
 
-import csv
 import subprocess
 import sys
 
@@ -62,13 +61,6 @@ def test_the_lean_driver_gives_the_masters_of_cosim_py(ssp, system, master, sett
     print(f"{master} {settings}: worst channel difference {worst:.3g} of its peak")
 
 
-def read_table(path):
-    with open(path, newline="") as f:
-        header, *rows = list(csv.reader(f))
-    names, units = zip(*(results.split_header(h) for h in header))
-    return [dict(zip(names, row)) for row in rows], dict(zip(names, units))
-
-
 def test_a_sweep_s_rows_are_the_driver_s_and_a_failing_case_is_a_row(ssp, tmp_path):
     """Three cases through the script on 2 workers: the rows equal sweep_ssp.run_case in this
     process field by field (repr of the floats); the third, which HeadNeck refuses at
@@ -83,7 +75,7 @@ def test_a_sweep_s_rows_are_the_driver_s_and_a_failing_case_is_a_row(ssp, tmp_pa
     assert r.returncode == 0
     # Workers that imported the criteria's stack exit slowly: the nanny used to kill them, warning.
     assert "still alive" not in r.stderr and "lose already computed" not in r.stderr
-    rows, units = read_table(out)
+    rows, units = results.read_rows(out)
     assert [row["status"] for row in rows] == ["ok", "ok", "error"]
     assert "damping.tOn" in rows[2]["error"]
     assert units["HeadNeck.head.angleRelT1.extension"] == "rad" and units["TorsoSeat.headRestraint.backset"] == "m"
@@ -133,7 +125,7 @@ def test_a_few_hundred_coupled_cases_on_two_workers_print_throughput_and_memory_
     print(r.stderr[-600:])
     assert r.returncode == 0
     assert "lose already computed" not in r.stderr and "still alive" not in r.stderr and "Traceback" not in r.stderr
-    rows, _ = read_table(out)
+    rows, _ = results.read_rows(out)
     assert len(rows) == 400 and all(row["status"] == "ok" for row in rows)
     assert "cases/s" in r.stderr  # the progress bar with its throughput
     assert "aim >= 40 coupled cases/s" in r.stdout and r.stdout.count("RSS") == 2
@@ -153,7 +145,7 @@ def test_the_report_lists_the_cases_within_the_limits_and_re_runs_the_worst_with
                        capture_output=True, text=True, timeout=600)
     print(r.stdout, r.stderr[-500:])
     assert r.returncode == 0
-    rows, _ = read_table(out)
+    rows, _ = results.read_rows(out)
     page = (tmp_path / "sweep.html").read_text()
     assert page.count("data:image/png;base64,") == 2 and "src=\"http" not in page
     within = [row["case"] for row in rows if float(row["HeadNeck.head.angleRelT1.extension"]) <= 0.35]
@@ -187,7 +179,7 @@ def test_a_system_sweep_on_a_scheduler_and_two_workers_of_their_own(ssp, tmp_pat
                             "--batch", "1", "--out", str(out)], capture_output=True, text=True, timeout=600)
     print(r.stdout, r.stderr[-1000:])
     assert r.returncode == 0 and "on 2 workers" in r.stdout
-    rows, _ = read_table(out)
+    rows, _ = results.read_rows(out)
     system = native_system.NativeSystem(ssp.read_bytes(), native_system.describe(ssp), sweep_ssp.recorded(False))
     try:
         for row, (backset, scale) in zip(rows, [(0.03, 0.75), (0.06, 1.0)]):
@@ -211,7 +203,7 @@ def test_the_seat_study_script_runs_its_sweep_and_draws_its_figure(ssp, tmp_path
     print(r.stdout, r.stderr[-800:])
     assert r.returncode == 0
     assert "18 cases, 0 not ok" in r.stdout and figure.stat().st_size > 10_000
-    rows, _ = read_table(tmp_path / "study" / "seat-study.csv")
+    rows, _ = results.read_rows(tmp_path / "study" / "seat-study.csv")
     assert (tmp_path / "study" / "seat-study.html").exists()
     for peak in {row["TorsoSeat.pulse.peak"] for row in rows}:
         ext = {(float(row["TorsoSeat.headRestraint.backset"]), float(row["TorsoSeat.headRestraint.stiffness"])):

@@ -45,6 +45,15 @@ def read_csv(path):
     return dict(zip(names, values)), dict(zip(names, units))
 
 
+def read_rows(path):
+    """A table with `name [unit]` headers (a sweep's) as ([{name: cell text}], {name: unit or
+    None}): the cells as written, so a failed case's empty cells and its message survive."""
+    with open(path, newline="") as f:
+        header, *rows = list(csv.reader(f))
+    names, units = zip(*(split_header(h) for h in header))
+    return [dict(zip(names, row)) for row in rows], dict(zip(names, units))
+
+
 # The words for a channel's positive and negative sides (docs/model.md's signs), where they have
 # a name; any other channel prints its maximum and minimum.
 SIDES = {
