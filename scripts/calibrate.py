@@ -1,7 +1,9 @@
 """Fits the joint law (the stiffness curve a_f, b_f, a_e, b_e, the passive damping, the end-range
 stiffening, the muscle tone and the subaxial joints' flexion weight: calibration.PARAMETERS) to
 response corridors and subjects, evaluating candidates in parallel on dask.distributed; --free
-PARAMETER (repeatable) fits only those, the others kept at their --x0 values.
+PARAMETER (repeatable) fits only those, the others kept at their --x0 values. The active damping
+peak (damping.peak) is fitted only when --free names it: it acts in the volunteer configuration
+alone (the subjects cases and the volunteer check), never on cadaver corridors.
 
   .venv/bin/python scripts/calibrate.py --out calibration.json                # both Stemper severities
   .venv/bin/python scripts/calibrate.py --scheduler tcp://HOST:8786 ...       # an existing cluster
@@ -44,12 +46,12 @@ def parse_case(text):
     return text, ((int(pulse) if pulse.isdigit() else str(Path(pulse).resolve())), str(Path(corridors).resolve()))
 
 
-def read_x0(path):
+def read_x0(path, base):
     """{parameter: value} for every calibrated parameter, from a plain JSON object or a calibration
-    record (its result's start values)."""
+    record (its result's start values); an opt-in parameter the object lacks starts at its value
+    in `base`, the fixed start values."""
     data = json.loads(Path(path).read_text())
-    values = data["result"]["start_values"] if "result" in data else data
-    return calibration.calibrated_values(values)
+    return calibration.record_values(data) if "result" in data else calibration.calibrated_values(data, base)
 
 
 def subject_names(case):
@@ -97,7 +99,8 @@ def main(argv=None):
     p.add_argument("--hold-out", action="append", default=[], metavar="SUBJECT",
                    help="a subject of the subjects cases left out of the fit and reported apart (repeatable)")
     p.add_argument("--free", action="append", default=[], metavar="PARAMETER",
-                   help="calibrate only this parameter (repeatable; default: all of calibration.PARAMETERS); the others "
+                   help="calibrate only this parameter (repeatable; default: all of calibration.PARAMETERS but "
+                   f"{', '.join(calibration.OPT_IN)}, which acts in the volunteer configuration only); the others "
                    "keep their --x0 values (default: the FMU's start values)")
     p.add_argument("--subjects-rating", choices=("iso18571", "peaks"), default="iso18571",
                    help="what the fit rates of a subjects case: each channel's mean ISO/TS 18571 and the case's peak and "
@@ -133,7 +136,7 @@ def main(argv=None):
     x0 = None
     if args.x0:
         try:
-            x0 = read_x0(args.x0)
+            x0 = read_x0(args.x0, base)
         except (OSError, ValueError, KeyError, TypeError) as e:
             p.error(f"--x0 {args.x0}: {e}")
 
@@ -165,7 +168,7 @@ def main(argv=None):
         "optimizer": {"method": "scipy.optimize.differential_evolution", "seed": args.seed, "popsize": args.popsize,
                       "maxiter": args.maxiter, "updating": "deferred", "init": "latinhypercube, with " + (f"{args.x0}'s values" if args.x0 else "the FMU's defaults") + " as one member",
                       "polish": f"Nelder-Mead, at most {args.polish} evaluations" if args.polish else False},
-        "parameters": [{"name": n, "lower": lo, "upper": hi, "free": not args.free or n in args.free}
+        "parameters": [{"name": n, "lower": lo, "upper": hi, "free": calibration.is_free(n, args.free)}
                        for n, lo, hi in calibration.PARAMETERS],
         "fixed_start_values": base,
         "cases": {name: {"pulse": pulse, "corridors": path} for name, (pulse, path) in cases.items()},

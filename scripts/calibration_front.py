@@ -128,8 +128,8 @@ def main(argv=None):
     groups = groups_of(record, args.fmu)
     defaults = {name: volunteer.start_value(args.fmu, name) for name, _, _ in calibration.PARAMETERS}
     rows = [{"label": "the FMU's defaults", "start_values": defaults}]
-    # A record written before a parameter joined the law evaluated its candidates at its neutral value.
-    rows += [{"label": f"front {i + 1}", "start_values": calibration.calibrated_values(f["start_values"])} for i, f in enumerate(front)]
+    # A record written before a parameter was calibrated evaluated its candidates at its fixed or neutral value.
+    rows += [{"label": f"front {i + 1}", "start_values": calibration.record_values(record, f["start_values"])} for i, f in enumerate(front)]
     for r in rows:
         r["figures"] = rerun(r["start_values"], args.fmu, groups, args.iso)
     print("\n".join(table(rows)))

@@ -70,20 +70,25 @@ def test_bad_input_is_refused_before_any_evaluation(fmu_path, tmp_path, case):
 @pytest.mark.parametrize("record", ["calibration.json", "calibration-start-point.json", "calibration-nbdl.json",
                                     "calibration-subaxial-x0.json", "calibration-subaxial.json"])
 def test_every_record_the_docs_start_from_is_a_start_point(record):
-    """--x0 takes the project's records, also those written before a parameter joined the law: that
-    parameter starts at its neutral value, the rest at the record's."""
+    """--x0 takes the project's records, also those written before a parameter was calibrated: an
+    opt-in parameter starts at the value it was held at (the record's fixed start values, or for a
+    plain start point the run's), one the record predates in the law at its neutral value; the
+    rest at the record's."""
     import importlib.util
     spec = importlib.util.spec_from_file_location("calibrate", CALIBRATE)
     script = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(script)
     read_x0 = script.read_x0
     data = json.loads((ROOT / "docs" / "validation" / record).read_text())
-    values = data["result"]["start_values"] if "result" in data else data
-    x0 = read_x0(ROOT / "docs" / "validation" / record)
+    base = validation.cadaver_start_values()
+    values, fixed = (data["result"]["start_values"], data["fixed_start_values"]) if "result" in data else (data, base)
+    x0 = read_x0(ROOT / "docs" / "validation" / record, base)
     print(record, x0)
     assert list(x0) == [name for name, _, _ in calibration.PARAMETERS]
     for name, value in x0.items():
-        assert value == float(values[name]) if name in values else value == calibration.NEUTRAL[name], name
+        expected = (values[name] if name in values else fixed[name] if name in calibration.OPT_IN
+                    else calibration.NEUTRAL[name])
+        assert value == float(expected), name
 
 
 def test_a_start_point_without_a_calibrated_parameter_is_refused(fmu_path, tmp_path):
@@ -106,25 +111,32 @@ def test_candidates_the_fmu_rejects_are_counted_and_listed_with_its_message(fmu_
     record = json.loads(out.read_text())["result"]
     print(f"{len(record['rejected'])} of {record['evaluations']} rejected; first: {record['rejected'][0]['message']}")
     assert done.returncode == 1 and "the FMU rejected every candidate" in done.stderr
-    n = len(calibration.PARAMETERS)  # popsize 1: one candidate per parameter
+    n = len([name for name, _, _ in calibration.PARAMETERS if calibration.is_free(name)])  # popsize 1: one candidate per free parameter
     assert f"{n} rejected by the FMU (last: fmi2DoStep" in done.stderr
     assert record["evaluations"] == n and len(record["rejected"]) == n
     for r in record["rejected"]:
         assert "beyond jointAngleLimit = 0.01 rad" in r["message"]
         assert set(r["start_values"]) == {name for name, _, _ in calibration.PARAMETERS}
+    # Without --free, the opt-in parameters (the volunteer's alone) keep their start values.
+    for name in calibration.OPT_IN:
+        assert {r["start_values"][name] for r in record["rejected"]} == {start[name]}, name
 
 
-def test_only_the_free_parameters_move(fmu_path, tmp_path):
-    """--free: the optimizer varies the named parameter alone; every candidate keeps the others at
-    their x0 values (here the FMU's defaults). Candidates are made quick by a joint limit every one
-    passes (each is rejected, with its start values in the record)."""
+def rejected_candidates(fmu_path, tmp_path, *args):
+    """The record of a quick run: each candidate is rejected (a joint limit every one passes), with
+    its start values in the record."""
     start = dict(validation.cadaver_start_values(), jointAngleLimit=0.01)
     (tmp_path / "start.json").write_text(json.dumps(start))
     out = tmp_path / "calibration.json"
-    name = "stiffness.flexion.subaxialFactor"
-    calibrate("--start-values", tmp_path / "start.json", "--popsize", 6, "--maxiter", 0, "--workers", 1,
-              "--free", name, "--fmu", fmu_path, out=out)
-    record = json.loads(out.read_text())
+    calibrate("--start-values", tmp_path / "start.json", "--maxiter", 0, "--workers", 1, *args, "--fmu", fmu_path, out=out)
+    return start, json.loads(out.read_text())
+
+
+@pytest.mark.parametrize("name", ["stiffness.flexion.subaxialFactor", "damping.peak"])
+def test_only_the_free_parameters_move(fmu_path, tmp_path, name):
+    """--free: the optimizer varies the named parameter alone; every candidate keeps the others at
+    their x0 values (here the FMU's defaults)."""
+    start, record = rejected_candidates(fmu_path, tmp_path, "--popsize", 6, "--free", name)
     candidates = [r["start_values"] for r in record["result"]["rejected"]]
     moved = sorted({c[name] for c in candidates})
     print(f"{len(candidates)} candidates; {name}: {', '.join(f'{v:.3f}' for v in moved)}")

@@ -46,11 +46,12 @@ def test_fmu_defaults_are_the_calibrated_and_estimated_values(fmu_path):
     md = read_model_description(str(fmu_path))
     start = {v.name: v.start for v in md.modelVariables if v.start is not None}
     cadaver = validation.cadaver_start_values()
-    record = lambda name: json.loads((DOCS / name).read_text())["result"]["start_values"]  # noqa: E731
-    # The rear-impact calibration's law, with the subaxial flexion weight of the calibration on
-    # both data sets (its other values are not adopted: docs/model.md, "Flexion distributed along the neck").
-    calibrated = dict(calibration.calibrated_values(record("calibration.json")),
-                      **{"stiffness.flexion.subaxialFactor": record("calibration-subaxial.json")["stiffness.flexion.subaxialFactor"]})
+    record = lambda name: calibration.record_values(json.loads((DOCS / name).read_text()))  # noqa: E731
+    # The rear-impact calibration's law (not the active damping peak, which it did not fit), with the
+    # subaxial flexion weight of the calibration on both data sets (its other values are not adopted:
+    # docs/model.md, "Flexion distributed along the neck").
+    calibrated = {name: value for name, value in record("calibration.json").items() if name not in calibration.OPT_IN}
+    calibrated["stiffness.flexion.subaxialFactor"] = record("calibration-subaxial.json")["stiffness.flexion.subaxialFactor"]
     for name, value in calibrated.items():
         assert float(start[name]) == cadaver[name], name
         assert abs(cadaver[name] - value) <= 5e-4 * abs(value), name

@@ -45,20 +45,40 @@ PARAMETERS = [
     # Up to 12: a subaxial joint's small-angle flexion stiffness then reaches the ~1 N·m/deg measured
     # on single cadaveric mid and lower cervical joints in quasi-static flexion (Voo et al. 1998).
     ("stiffness.flexion.subaxialFactor", 1.0, 12.0),
+    # The active (muscle) damping peak: the volunteer configuration's alone, so only the subjects
+    # cases and the volunteer check see it; fitted only when named (OPT_IN).
+    ("damping.peak", 1.0, 40.0),
 ]
+
+# Parameters fitted only when `free` names them: a fit to cadaver corridors alone cannot see them.
+OPT_IN = ("damping.peak",)
 
 # Parameters added to the law after older calibration records were written, with the value that
 # leaves the law those records calibrated.
 NEUTRAL = {"stiffness.flexion.subaxialFactor": 1.0}
 
 
-def calibrated_values(values):
-    """{parameter: value} for every calibrated parameter from `values` (a record's start values),
-    a parameter the record predates taking its NEUTRAL value; ValueError naming any other gap."""
-    missing = [name for name, _, _ in PARAMETERS if name not in values and name not in NEUTRAL]
+def calibrated_values(values, fixed=None):
+    """{parameter: value} for every calibrated parameter from `values` (a start point or a record's
+    start values): an OPT_IN parameter they lack takes its value in `fixed` (the fixed start
+    values it was held at), one they predate its NEUTRAL value; ValueError naming any other gap."""
+    known = {**NEUTRAL, **{name: v for name, v in (fixed or {}).items() if name in OPT_IN}, **values}
+    missing = [name for name, _, _ in PARAMETERS if name not in known]
     if missing:
         raise ValueError(f"no value for {', '.join(missing)}")
-    return {name: float(values[name]) if name in values else NEUTRAL[name] for name, _, _ in PARAMETERS}
+    return {name: float(known[name]) for name, _, _ in PARAMETERS}
+
+
+def record_values(record, start_values=None):
+    """calibrated_values of a calibration record's result (or of `start_values`, one of its
+    candidates), held parameters from its fixed start values."""
+    return calibrated_values(record["result"]["start_values"] if start_values is None else start_values,
+                             record.get("fixed_start_values"))
+
+
+def is_free(name, free=None):
+    """Whether the calibration fits parameter `name`: the ones `free` names, by default every one but OPT_IN."""
+    return name in free if free else name not in OPT_IN
 
 # The other aim of the head angle and retraction: this share of the corridor's span inside it.
 INSIDE_AIM = 0.90
@@ -305,14 +325,14 @@ def dask_map(client, progress, files, expand=np.asarray):
 def calibrate(client, base, cases, fmu, seed, popsize, maxiter, stream, check_volunteer=True, polish=0, x0=None,
               subject_cases=(), subjects_iso=True, free=None):
     """Runs the optimizer (x0: {parameter: value} of one member of the first population; default
-    the FMU's start values) over the parameters named in `free` (default all of PARAMETERS; the
-    others stay at x0), then, if `polish` > 0, a bounded Nelder–Mead search of at most that many
+    the FMU's start values) over the parameters named in `free` (default all of PARAMETERS but
+    OPT_IN; the others stay at x0), then, if `polish` > 0, a bounded Nelder–Mead search of at most that many
     evaluations from the best candidate (deterministic; one evaluation at a time on the cluster);
     returns (best x, best objective, generations' best objectives, evaluations, the rejected
     candidates with the FMU's messages, every accepted candidate as (start values, Evaluation)).
     x is always the whole parameter vector."""
     from scipy.optimize import differential_evolution
-    moving = [i for i, (name, _, _) in enumerate(PARAMETERS) if free is None or name in free]
+    moving = [i for i, (name, _, _) in enumerate(PARAMETERS) if is_free(name, free)]
     every_bound = [(lo, hi) for _, lo, hi in PARAMETERS]
     bounds = [every_bound[i] for i in moving]
     total = popsize * len(bounds) * (maxiter + 1) + polish
