@@ -68,7 +68,7 @@ def test_bad_input_is_refused_before_any_evaluation(fmu_path, tmp_path, case):
 
 
 @pytest.mark.parametrize("record", ["calibration.json", "calibration-start-point.json", "calibration-nbdl.json",
-                                    "calibration-subaxial-x0.json", "calibration-subaxial.json"])
+                                    "calibration-subaxial-x0.json", "calibration-subaxial.json", "calibration-muscle.json"])
 def test_every_record_the_docs_start_from_is_a_start_point(record):
     """--x0 takes the project's records, also those written before a parameter was calibrated: an
     opt-in parameter starts at the value it was held at (the record's fixed start values, or for a
@@ -179,7 +179,7 @@ def test_calibration_on_a_scheduler_and_two_workers_of_their_own(fmu_path, tmp_p
         assert done.returncode == 0
     record = json.loads(out.read_text())
     result = record["result"]
-    n = len(calibration.PARAMETERS)
+    n = len([name for name, _, _ in calibration.PARAMETERS if calibration.is_free(name)])  # popsize 1: one per free parameter
     assert result["evaluations"] == n and result["rejected"] == []
     x = [result["start_values"][name] for name, _, _ in calibration.PARAMETERS]
     cases = {name: (c["pulse"], c["corridors"]) for name, c in record["cases"].items()}

@@ -240,3 +240,71 @@ def test_the_subaxial_calibration_meets_the_frontal_peak_aims(fmu_path, configur
         check("README.md", r"for a rear-impact head angle of {n} / {n} and retraction {n} / {n}", *angle, *retraction)
     met = abs(p["bias"]) <= case.aims["peak_bias"] and exceeded <= case.aims["rom_exceeded_at_most"]
     assert met == (configuration != "the defaults before")
+
+
+MUSCLE = ROOT / "docs" / "validation" / "calibration-muscle.json"
+
+
+def rear_muscle_reduction(fmu_path, values):
+    """The default pulse's peak head rotation relative to T1 over 0-150 ms (deg), and how much less
+    it is than without the reflex phase (damping.peak = damping.passive): the measure of
+    scripts/estimate_peak_damping.py, whose literature value is 30-35 %."""
+    from headneck_tools.fmu import simulate
+    from headneck_tools.volunteer import start_value
+
+    def peak(extra):
+        r = simulate(fmu_path, start_values=dict(values, **extra), stop_time=0.150)
+        return float(np.degrees(np.max(r["head.angleRelT1"])))
+
+    with_reflex = peak({})
+    relaxed = peak({"damping.peak": start_value(fmu_path, "damping.passive", values)})
+    return with_reflex, 1.0 - with_reflex / relaxed
+
+
+def muscle_configuration(case, configuration):
+    """The start values of a row of the docs' table: the case's [before], the FMU's defaults, the
+    calibration's result or its front's 4th point (the weight and the damping peak alone)."""
+    record = json.loads(MUSCLE.read_text())
+    fitted = {"the calibration's best": record["result"]["start_values"],
+              "front 4": record["front"][3]["start_values"] if len(record["front"]) > 3 else {}}
+    if configuration in fitted:
+        return {name: fitted[configuration][name] for name in ("stiffness.flexion.subaxialFactor", "damping.peak")}
+    return {"the defaults before": case.before.start_values, "the shipped defaults": {}}[configuration]
+
+
+@pytest.mark.parametrize("configuration", ["the defaults before", "the shipped defaults", "the calibration's best", "front 4"])
+def test_the_muscle_calibration_figures(fmu_path, configuration):
+    """docs/model.md, "Muscle damping from the volunteers": the calibration of the active damping
+    peak with the subaxial flexion weight on Stemper and four NBDL subjects. Over all seven
+    subjects, each driven by its own T1: the peak figures, its timing, the head rotation at 250 ms,
+    the rotation's ISO/TS 18571; the Stemper headline ratings; on the default rear pulse, the peak
+    and the reflex's reduction of it. The docs' table quotes them all; the shipped defaults and
+    front 4 meet the bias and ROM aims, the calibration's best and the defaults before do not."""
+    from dataclasses import replace
+    from headneck_tools import validation
+    from headneck_tools.subjects import iso18571
+    case = cases.load(CASE, fmu_path)
+    values = muscle_configuration(case, configuration)
+    case = replace(case, start_values=dict(case.start_values, **values))
+    scores, runs = subjects.score(case, fmu=fmu_path, iso=False)
+    p = subjects.peak_figures(case, scores)
+    exceeded = sum(scores["rom_exceeded"].values())
+    channel = "head_rot_rel_T1"
+    rotation_iso = float(np.mean([iso18571(data["time"], data[channel], model["time"], model[channel], case.window)["overall"]
+                                  for data, model in runs["subjects"].values()]))
+    stemper, _ = validation.score_all(dict(validation.cadaver_start_values(), **values), fmu=fmu_path)
+    angle = [stemper[c]["head_rel_T1_angle"]["iso18571"]["overall"] for c in stemper]
+    retraction = [stemper[c]["head_rel_T1_retraction_x"]["iso18571"]["overall"] for c in stemper]
+    rear_peak, reduction = rear_muscle_reduction(fmu_path, values)
+    model_end, subjects_end = p["window_end_means"]
+    print(f"{configuration}: Stemper head angle {angle[0]:.3f} / {angle[1]:.3f}, retraction {retraction[0]:.3f} / "
+          f"{retraction[1]:.3f}; NBDL bias {p['bias']:+.1f} deg, MAE {p['mean_abs_error']:.1f} deg, ROM.exceeded "
+          f"{exceeded} of 7, peak {p['time_bias_ms']:+.0f} ms against the subjects', at 250 ms {model_end:.0f} deg "
+          f"(subjects {subjects_end:.0f}), rotation ISO {rotation_iso:.3f}; rear default pulse peak {rear_peak:.1f} deg, "
+          f"{100 * reduction:.0f} % below the relaxed neck's")
+    check("docs/model.md", rf"\| {configuration}[^|]*\| {{n}} / {{n}} \| {{n}} / {{n}} \| \+?{{n}}°, {{n}}°, {{n}} of 7 \| "
+          rf"\+?{{n}} ms, {{n}}° \| {{n}} \| {{n}}°, {{n}} % \|",
+          angle[0], angle[1], retraction[0], retraction[1], p["bias"], p["mean_abs_error"], exceeded,
+          p["time_bias_ms"], model_end, rotation_iso, rear_peak, 100 * reduction)
+    met = abs(p["bias"]) <= case.aims["peak_bias"] and exceeded <= case.aims["rom_exceeded_at_most"]
+    assert met == (configuration in ("the shipped defaults", "front 4"))

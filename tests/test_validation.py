@@ -122,7 +122,8 @@ def test_small_calibration_on_a_two_worker_local_cluster(tmp_path):
         assert "evaluations, best objective" in done.stderr  # the progress line
         record = json.loads(out.read_text())
         print(name, record["result"])
-        assert record["result"]["evaluations"] == len(calibration.PARAMETERS)
+        # popsize 1: one candidate per free parameter
+        assert record["result"]["evaluations"] == len([n for n, _, _ in calibration.PARAMETERS if calibration.is_free(n)])
         for (pname, lo, hi) in calibration.PARAMETERS:
             assert lo <= record["result"]["start_values"][pname] <= hi
         assert 0 < record["result"]["mean_iso18571"] <= 1
