@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HeadNeck" guid="{db33f705-661c-4d14-3210-d5b825011b0d}" description="Head-neck model for rear-impact (whiplash) simulation after Himmetoglu et al. 2007 (Proc. IMechE Part D 221): head, seven cervical vertebrae and T1 as a planar chain with non-linear joint stiffness and time-varying muscle damping, driven by T1 accelerations" author="headneck project" version="0.1.0" copyright="headneck project contributors" license="MIT" generationTool="headneck 0.1.0 (src/bin/generate_model_description.rs)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HeadNeck" guid="{ba990626-b26f-e5fb-6316-d0d654d60aec}" description="Head-neck model for rear-impact (whiplash) simulation after Himmetoglu et al. 2007 (Proc. IMechE Part D 221): head, seven cervical vertebrae and T1 as a planar chain with non-linear joint stiffness and time-varying muscle damping, driven by T1 accelerations" author="headneck project" version="0.1.0" copyright="headneck project contributors" license="MIT" generationTool="headneck 0.1.0 (src/bin/generate_model_description.rs)" generationDateAndTime="2026-12-14T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HeadNeck" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="HeadNeck" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -177,7 +177,7 @@
       <Real declaredType="RotationalDamping" min="0" max="100" start="0.7524480223141776"/>
     </ScalarVariable>
     <ScalarVariable name="damping.peak" valueReference="106" description="Joint damping at full muscle activity, c_peak" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="RotationalDamping" min="0" max="100" start="9.371"/>
+      <Real declaredType="RotationalDamping" min="0" max="100" start="16.09294195648983"/>
     </ScalarVariable>
     <ScalarVariable name="damping.tOn" valueReference="107" description="Muscle activity starts rising, after tImpact" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" min="0" max="10" start="0.075"/>
@@ -228,7 +228,7 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="stiffness.flexion.subaxialFactor" valueReference="129" description="With stiffness.levelSpecific: factor on the flexion weight of the subaxial joints C2-C3 ... C7-T1 (joint[3] ... joint[8]) over their extension weight; 1: the same weight both ways" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="100" start="2.272093908131872"/>
+      <Real min="0.01" max="100" start="1.8553038334773735"/>
     </ScalarVariable>
     <ScalarVariable name="rom.onset" valueReference="124" description="Fraction f of each joint's range of motion where the end-range stiffening begins" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="1" start="0.8991029071371299"/>

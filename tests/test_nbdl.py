@@ -126,19 +126,15 @@ def test_the_readme_quotes_the_shipped_and_before_figures(shipped, before):
     _quote_figures("before", *before)
 
 
-def test_the_docs_quote_the_timing_the_weight_costs(shipped, before):
-    """The peak's timing and the head's return at the window's end, shipped and before (README,
-    docs/model.md)."""
+def test_the_readme_quotes_the_timing(shipped, before):
+    """The peak's timing and the head's return at the window's end (README; docs/model.md's
+    "Muscle damping from the volunteers" table has them for every configuration)."""
     p, b = (subjects.peak_figures(*c) for c in (shipped, before))
     model_end, subjects_end = p["window_end_means"]
     print(f"peak time difference {p['time_bias_ms']:+.1f} ms (before {b['time_bias_ms']:+.1f} ms); at 250 ms "
           f"{model_end:.1f} deg (before {b['window_end_means'][0]:.1f}), the subjects {subjects_end:.1f}")
-    assert p["time_bias_ms"] < 0 and b["time_bias_ms"] < 0
-    check("README.md", r"brings the peak {n} ms before the subjects'\s+on average and returns the head much sooner "
-          r"\({n}° at 250 ms against their {n}°\)", -p["time_bias_ms"], model_end, subjects_end)
-    check("docs/model.md", r"brings the peak earlier \({n} ms before the subjects' on average,\s+{n} ms with factor 1\) and "
-          r"returns the head much sooner \(at 250 ms {n}° on average against the subjects'\s+{n}°\)",
-          -p["time_bias_ms"], -b["time_bias_ms"], model_end, subjects_end)
+    check("README.md", r"the peak comes {n} ms from the subjects' on average, and the head returns sooner\s+"
+          r"\({n}° at 250 ms against their {n}°\)", abs(p["time_bias_ms"]), model_end, subjects_end)
 
 
 def _mean(shipped, channels):
@@ -209,21 +205,28 @@ def test_aim_rom_exceeded_in_at_most_one_subject_is_met(shipped):
 SUBAXIAL = ROOT / "docs" / "validation" / "calibration-subaxial.json"
 
 
-@pytest.mark.parametrize("configuration", ["the defaults before", "the shipped defaults", "the whole result"])
+ESTIMATED_PEAK = json.loads((ROOT / "docs" / "validation" / "peak-damping-estimate.json").read_text())["damping.peak"]
+
+
+def weight_alone():
+    """The release with the subaxial weight alone: its factor, the estimated damping peak."""
+    factor = json.loads(SUBAXIAL.read_text())["result"]["start_values"]["stiffness.flexion.subaxialFactor"]
+    return {"stiffness.flexion.subaxialFactor": factor, "damping.peak": ESTIMATED_PEAK}
+
+
+@pytest.mark.parametrize("configuration", ["the defaults before", "the weight alone", "the whole result"])
 def test_the_subaxial_calibration_meets_the_frontal_peak_aims(fmu_path, configuration):
     """docs/model.md, "Flexion distributed along the neck": the calibration that frees the subaxial
-    joints' flexion weight (with the end-range zone and the tone) on Stemper and four NBDL subjects.
-    The shipped defaults adopt its weight alone; over all seven subjects, each driven by its own T1,
-    they meet the peak flexion bias and ROM.exceeded aims, as the whole result does and the defaults
-    before the weight did not; the Stemper headline ratings and the mean absolute error are
-    reported (the docs quote them all)."""
+    joints' flexion weight (with the end-range zone and the tone) on Stemper and four NBDL subjects,
+    with the estimated damping peak of then. Its weight alone and its whole result, over all seven
+    subjects each driven by its own T1, meet the peak flexion bias and ROM.exceeded aims, which the
+    defaults before the weight did not; the Stemper headline ratings and the mean absolute error
+    are reported (the docs quote them all)."""
     from dataclasses import replace
     from headneck_tools import validation
-    fitted = json.loads(SUBAXIAL.read_text())["result"]["start_values"]
-    name = "stiffness.flexion.subaxialFactor"
-    assert validation.cadaver_start_values()[name] == fitted[name]
+    fitted = dict(json.loads(SUBAXIAL.read_text())["result"]["start_values"], **{"damping.peak": ESTIMATED_PEAK})
     case = cases.load(CASE, fmu_path)
-    values = {"the defaults before": case.before.start_values, "the shipped defaults": {}}.get(configuration, fitted)
+    values = {"the defaults before": case.before.start_values, "the weight alone": weight_alone()}.get(configuration, fitted)
     case = replace(case, start_values=dict(case.start_values, **values))
     scores, _ = subjects.score(case, fmu=fmu_path, iso=False)
     p = subjects.peak_figures(case, scores)
@@ -269,17 +272,18 @@ def muscle_configuration(case, configuration):
               "front 4": record["front"][3]["start_values"] if len(record["front"]) > 3 else {}}
     if configuration in fitted:
         return {name: fitted[configuration][name] for name in ("stiffness.flexion.subaxialFactor", "damping.peak")}
-    return {"the defaults before": case.before.start_values, "the shipped defaults": {}}[configuration]
+    return {"the defaults before": case.before.start_values, "the weight alone": weight_alone()}[configuration]
 
 
-@pytest.mark.parametrize("configuration", ["the defaults before", "the shipped defaults", "the calibration's best", "front 4"])
+@pytest.mark.parametrize("configuration", ["the defaults before", "the weight alone", "the calibration's best", "front 4"])
 def test_the_muscle_calibration_figures(fmu_path, configuration):
     """docs/model.md, "Muscle damping from the volunteers": the calibration of the active damping
     peak with the subaxial flexion weight on Stemper and four NBDL subjects. Over all seven
     subjects, each driven by its own T1: the peak figures, its timing, the head rotation at 250 ms,
     the rotation's ISO/TS 18571; the Stemper headline ratings; on the default rear pulse, the peak
-    and the reflex's reduction of it. The docs' table quotes them all; the shipped defaults and
-    front 4 meet the bias and ROM aims, the calibration's best and the defaults before do not."""
+    and the reflex's reduction of it. The docs' table quotes them all; the weight alone and front 4
+    (the shipped defaults) meet the bias and ROM aims, the calibration's best and the defaults
+    before do not."""
     from dataclasses import replace
     from headneck_tools import validation
     from headneck_tools.subjects import iso18571
@@ -307,4 +311,4 @@ def test_the_muscle_calibration_figures(fmu_path, configuration):
           angle[0], angle[1], retraction[0], retraction[1], p["bias"], p["mean_abs_error"], exceeded,
           p["time_bias_ms"], model_end, rotation_iso, rear_peak, 100 * reduction)
     met = abs(p["bias"]) <= case.aims["peak_bias"] and exceeded <= case.aims["rom_exceeded_at_most"]
-    assert met == (configuration in ("the shipped defaults", "front 4"))
+    assert met == (configuration in ("the weight alone", "front 4"))

@@ -42,21 +42,20 @@ def test_cadaver_start_values_set_every_parameter_but_pulse(fmu_path):
     assert values["muscleActivity"] is False and values["stiffness.scale"] == 1.0
 
 
-def test_fmu_defaults_are_the_calibrated_and_estimated_values(fmu_path):
+def test_fmu_defaults_are_the_calibrated_values(fmu_path):
     md = read_model_description(str(fmu_path))
     start = {v.name: v.start for v in md.modelVariables if v.start is not None}
     cadaver = validation.cadaver_start_values()
     record = lambda name: calibration.record_values(json.loads((DOCS / name).read_text()))  # noqa: E731
     # The rear-impact calibration's law (not the active damping peak, which it did not fit), with the
-    # subaxial flexion weight of the calibration on both data sets (its other values are not adopted:
-    # docs/model.md, "Flexion distributed along the neck").
+    # subaxial flexion weight and the active damping peak of front 4 of the calibration on both data
+    # sets (docs/model.md, "Muscle damping from the volunteers").
     calibrated = {name: value for name, value in record("calibration.json").items() if name not in calibration.OPT_IN}
-    calibrated["stiffness.flexion.subaxialFactor"] = record("calibration-subaxial.json")["stiffness.flexion.subaxialFactor"]
+    front_4 = json.loads((DOCS / "calibration-muscle.json").read_text())["front"][3]["start_values"]
+    calibrated.update({name: front_4[name] for name in ("stiffness.flexion.subaxialFactor", "damping.peak")})
     for name, value in calibrated.items():
         assert float(start[name]) == cadaver[name], name
         assert abs(cadaver[name] - value) <= 5e-4 * abs(value), name
-    estimate = json.loads((DOCS / "peak-damping-estimate.json").read_text())
-    assert float(start["damping.peak"]) == estimate["damping.peak"]
     assert float(start["stiffness.scale"]) == 0.75 and start["muscleActivity"] in (True, "true")
 
 

@@ -44,9 +44,8 @@ pub struct Parameters {
 impl Default for Parameters {
     /// The paper's volunteer (scale 0.75, muscle activity on) on the project's calibrated cadaver
     /// curve and passive damping (docs/validation/calibration.json), the subaxial flexion weight
-    /// calibrated on rear and frontal data together (docs/validation/calibration-subaxial.json);
-    /// the active peak is an estimate (docs/validation/peak-damping-estimate.json). Provenance
-    /// table: docs/model.md.
+    /// and the active damping peak calibrated on rear and frontal data together (front 4 of
+    /// docs/validation/calibration-muscle.json). Provenance table: docs/model.md.
     fn default() -> Self {
         Parameters {
             stiffness: Stiffness {
@@ -58,7 +57,7 @@ impl Default for Parameters {
             },
             damping: Damping {
                 passive: 0.7524480223141776,
-                peak: 9.371,
+                peak: 16.09294195648983,
                 t_on: 0.075,
                 t_peak: 0.100,
                 t_hold: 0.150,
@@ -76,7 +75,7 @@ impl Default for Parameters {
             tone_factor: 2.859713173826009,
             range_of_motion: RangeOfMotion::default(),
             level_specific_stiffness: true,
-            subaxial_flexion_factor: 2.272093908131872,
+            subaxial_flexion_factor: 1.8553038334773735,
             paper_model: false,
             contact: ContactParameters::default(),
         }
