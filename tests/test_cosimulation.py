@@ -242,7 +242,7 @@ def test_cosimulate_script_writes_results_and_reports(tmp_path):
 
 def test_a_20_mm_backset_prints_its_extension_headline_beside_the_rebound_s_flexion(tmp_path):
     """The head angle's line of cosimulate.py at a 20 mm backset, as README.md and
-    docs/torso-seat.md quote it: the 9.3 deg extension peak is printed, not only the rebound."""
+    docs/torso-seat.md quote it: the 8.8 deg extension peak is printed, not only the rebound."""
     p = subprocess.run([sys.executable, str(ROOT / "scripts" / "cosimulate.py"), "--set",
                         "TorsoSeat.headRestraint.backset=0.02", "--out", str(tmp_path)], capture_output=True, text=True,
                        timeout=600)
@@ -250,7 +250,7 @@ def test_a_20_mm_backset_prints_its_extension_headline_beside_the_rebound_s_flex
     [line] = [l for l in p.stdout.splitlines() if l.startswith("head.angleRelT1 ")]
     printed = line.split(None, 1)[1]
     print(printed)
-    assert printed.startswith("extension +9.32 deg") and "; flexion -11.3 deg" in printed
+    assert printed.startswith("extension +8.78 deg") and "; flexion -8.92 deg" in printed
     for doc in ("README.md", "docs/torso-seat.md"):
         assert f"`{printed}`" in (ROOT / doc).read_text(), doc
 

@@ -116,10 +116,11 @@ def run_with_pushes(s, h, stop=0.3):
 def test_contact_point_outputs_are_its_motion_and_the_contact_times_latch(slave):
     t, r = run_with_pushes(slave, 1e-4)
     h = t[1] - t[0]
-    # Velocities against central differences of the displacements (T1 moves with the pulse).
+    # Velocities against central differences of the displacements (T1 moves with the pulse), their
+    # leading error h²/6 of the third derivative (the velocity's second difference over 6) taken off.
     errors = {}
     for x, v in (("head.contact.x", "head.contact.vx"), ("head.contact.z", "head.contact.vz")):
-        fd = (r[x][2:] - r[x][:-2]) / (2 * h)
+        fd = (r[x][2:] - r[x][:-2]) / (2 * h) - (r[v][2:] - 2 * r[v][1:-1] + r[v][:-2]) / 6
         errors[v] = np.max(np.abs(r[v][1:-1] - fd)) / np.max(np.abs(r[v]))
     # The point is fixed to the head: its offset from the head CG turns with the head.
     px, pz = slave.get("head.contact.px", "head.contact.pz")
@@ -135,12 +136,12 @@ def test_contact_point_outputs_are_its_motion_and_the_contact_times_latch(slave)
     print(f"0.1 ms steps: |v - central difference| / peak v: {errors}; contact point off the rigid head by {rigid:.1e} m; "
           f"peak displacement x {np.max(np.abs(r['head.contact.x'])) * 1e3:.1f} mm; tStart {r['head.contact.tStart'][-1] * 1e3:.3f} ms "
           f"(threshold crossing {start_expected * 1e3:.3f}), tEnd {r['head.contact.tEnd'][-1] * 1e3:.3f} ms ({end_expected * 1e3:.3f})")
-    # Central differences at h = 0.1 ms are off by h²/6 of the third derivative: the bound is 1.5x
-    # the measured 6.9e-5 (head.contact.vz, whose motion is the smaller: the larger relative error).
-    assert max(errors.values()) < 1e-4
+    # With the h²/6 term taken off, what is left is of order h⁴ (measured 1.6e-6 on head.contact.vz,
+    # whose motion is the smaller: the larger relative error; 1.6e-4 without the correction).
+    assert max(errors.values()) < 1e-5
     # A rigid offset of ~0.1 m rotated by the head: roundoff of the sled-frame positions (~0.6 m).
     assert rigid < 1e-15
-    check(MODEL_MD, r"equal central differences of `head.contact.x/z` to {n} of their peak", max(errors.values()))
+    check(MODEL_MD, r"equal central differences of `head.contact.x/z` \(their h²/6 error taken off\) to {n} of their peak", max(errors.values()))
     check(MODEL_MD, r"the point stays fixed to\nthe head to {n} m", rigid)
     assert r["head.contact.x"][0] == 0.0 and r["head.contact.z"][0] == 0.0
     assert np.all(before == -1.0) and np.all(during == -1.0)

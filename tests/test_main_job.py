@@ -139,7 +139,7 @@ def test_both_signed_peaks_are_printed_in_the_plots_units_with_si_beside_and_the
             assert (outside in rest) == (t[i] > window.end)
     assert "not validated" in lines["head.angleRelT1"]  # the default experiment runs well beyond the corridors
     # OC never moves forward of its start relative to T1: that side is "none", not "+0 mm".
-    assert lines["OC.xRelT1"].split(None, 1)[1].startswith("forward none; retraction -67.4 mm")
+    assert lines["OC.xRelT1"].split(None, 1)[1].startswith("forward none; retraction -64.0 mm")
 
 
 def test_nic_prints_its_maximum_and_nicmax_its_window(fmu_path, main_job):

@@ -205,11 +205,13 @@ def test_aim_rom_exceeded_in_at_most_one_subject_is_met(shipped):
 SUBAXIAL = ROOT / "docs" / "validation" / "calibration-subaxial.json"
 
 
-ESTIMATED_PEAK = json.loads((ROOT / "docs" / "validation" / "peak-damping-estimate.json").read_text())["damping.peak"]
+# The release that shipped the subaxial weight alone (main at 18d2729) had the damping peak
+# scripts/estimate_peak_damping.py derived on its law.
+ESTIMATED_PEAK = 9.371
 
 
 def weight_alone():
-    """The release with the subaxial weight alone: its factor, the estimated damping peak."""
+    """The release with the subaxial weight alone: its factor, its estimated damping peak."""
     factor = json.loads(SUBAXIAL.read_text())["result"]["start_values"]["stiffness.flexion.subaxialFactor"]
     return {"stiffness.flexion.subaxialFactor": factor, "damping.peak": ESTIMATED_PEAK}
 
@@ -237,7 +239,7 @@ def test_the_subaxial_calibration_meets_the_frontal_peak_aims(fmu_path, configur
     print(f"{configuration}: NBDL peak flexion bias {p['bias']:+.1f} deg, mean absolute error {p['mean_abs_error']:.1f} deg, "
           f"ROM.exceeded {exceeded} of {len(scores['rom_exceeded'])}; Stemper head angle {angle[0]:.3f} / {angle[1]:.3f}, "
           f"retraction {retraction[0]:.3f} / {retraction[1]:.3f}")
-    check("docs/model.md", rf"\| {configuration}[^|]*\| {{n}} / {{n}} \| {{n}} / {{n}} \| \+?{{n}}°, {{n}}°, {{n}} of 7 \|",
+    check("docs/model.md", rf"(?m)^\| {configuration}[^|]*\| {{n}} / {{n}} \| {{n}} / {{n}} \| \+?{{n}}°, {{n}}°, {{n}} of 7 \|$",
           angle[0], angle[1], retraction[0], retraction[1], p["bias"], p["mean_abs_error"], exceeded)
     if configuration == "the defaults before":
         check("README.md", r"for a rear-impact head angle of {n} / {n} and retraction {n} / {n}", *angle, *retraction)

@@ -4,8 +4,6 @@ import json
 import subprocess
 import sys
 
-from fmpy import read_model_description
-
 from headneck_tools import fmu as tools, results, validation
 
 from conftest import ROOT
@@ -37,21 +35,20 @@ def test_validation_report_is_written_by_one_command(fmu_path, tmp_path):
     assert report == (ROOT / "docs" / "validation" / "README.md").read_text()
 
 
-def test_the_damping_estimate_the_project_ships_is_what_the_script_derives(fmu_path, tmp_path):
-    """scripts/estimate_peak_damping.py run afresh gives the shipped record's damping.peak (the
-    FMU's default) and its figures, and docs/model.md quotes them."""
+def test_the_damping_estimate_the_project_ships_is_what_the_script_derives(tmp_path):
+    """scripts/estimate_peak_damping.py run afresh gives the shipped record's damping.peak and its
+    figures, and docs/model.md quotes them beside the calibrated default it replaced."""
     out = tmp_path / "estimate.json"
     subprocess.run([sys.executable, str(ROOT / "scripts" / "estimate_peak_damping.py"), "--out", str(out)],
                    capture_output=True, text=True, check=True, timeout=300)
     fresh = json.loads(out.read_text())
     shipped = json.loads((ROOT / "docs" / "validation" / "peak-damping-estimate.json").read_text())
     print({k: (fresh[k], shipped[k]) for k in fresh if fresh[k] != shipped[k]})
-    default = next(v.start for v in read_model_description(str(fmu_path)).modelVariables if v.name == "damping.peak")
-    assert fresh["damping.peak"] == shipped["damping.peak"] == float(default)
+    assert fresh["damping.peak"] == shipped["damping.peak"]
     for key in ("peak_head_rotation_relaxed_deg", "target_deg", "peak_head_rotation_with_estimate_deg", "reduction_reached"):
         # The shipped record was written by an earlier build whose integration differs from
         # today's by 2e-8 relative; a change of the physics that moves the estimate shows at 1e-6.
         assert abs(fresh[key] - shipped[key]) <= 1e-6 * abs(shipped[key]), key
-    check("docs/model.md", r"same run without the reflex phase .*?: {n}° → {n}°", fresh["peak_head_rotation_relaxed_deg"],
-          fresh["peak_head_rotation_with_estimate_deg"])
+    check("docs/model.md", r"{n} on today's \(`docs/validation/peak-damping-estimate.json`; the relaxed neck's peak {n}° → {n}°\)",
+          fresh["damping.peak"], fresh["peak_head_rotation_relaxed_deg"], fresh["peak_head_rotation_with_estimate_deg"])
 

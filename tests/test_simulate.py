@@ -5,6 +5,7 @@ import pytest
 from fmpy import read_model_description
 
 from headneck_tools import fmu as tools
+from headneck_tools import volunteer
 
 OUTPUTS_CHECKED = ["head.angleRelT1", "OC.xRelT1", "head.ax", "upperNeck.Fx", "upperNeck.My", "lowerNeck.Fx", "NIC"]
 # Channels that depend on the states only, not directly on the input value now.
@@ -75,11 +76,15 @@ def test_input_derivatives_reproduce_the_built_in_pulse(fmu_path, default_run):
 def test_start_values_change_the_result(fmu_path, default_run):
     cadaver = tools.simulate(fmu_path, start_values={"muscleActivity": False})
     stiff = tools.simulate(fmu_path, start_values={"stiffness.scale": 1.5})
+    damped = tools.simulate(fmu_path, start_values={"damping.peak": 1.5 * volunteer.start_value(fmu_path, "damping.peak")})
     mild = tools.simulate(fmu_path, start_values={"pulse": 1})
     peak = lambda r: np.max(r["head.angleRelT1"])
-    print("peak head angle rel T1 (deg): default %.2f, no muscle %.2f, scale 1.5 %.2f, 1.83 m/s pulse %.2f"
-          % tuple(np.degrees(peak(r)) for r in (default_run, cadaver, stiff, mild)))
-    assert peak(stiff) < peak(default_run)
+    print("peak head angle rel T1 (deg): default %.2f, no muscle %.2f, scale 1.5 %.2f, damping peak x1.5 %.2f, "
+          "1.83 m/s pulse %.2f" % tuple(np.degrees(peak(r)) for r in (default_run, cadaver, stiff, damped, mild)))
+    # With the volunteers' reflex damping the default pulse's peak is set by the damping and C7-T1's
+    # end-range zone: the stiffness scale moves it by tenths of a degree, either way.
+    assert not np.allclose(stiff["head.angleRelT1"], default_run["head.angleRelT1"])
+    assert peak(damped) < peak(default_run)
     assert peak(mild) < peak(default_run)
     assert not np.allclose(cadaver["head.angleRelT1"], default_run["head.angleRelT1"])
     assert np.all(cadaver["damping.coefficient"] == cadaver["damping.coefficient"][0])

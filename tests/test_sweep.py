@@ -75,7 +75,7 @@ def test_sweep_on_a_scheduler_and_two_workers_of_their_own(fmu_path, tmp_path):
 def test_a_row_holds_each_output_s_signed_peaks_and_the_protocol_criteria_with_units(fmu_path, tmp_path):
     """The default case through sweep.py --criteria against fmpy's run of the default experiment:
     each output's maximum and minimum, signed, under the name of its side (OC's retraction is
-    -67.4 mm, not +0.0674), every header with the modelDescription's SI unit, and the protocol.*
+    -64.0 mm, not +0.0640), every header with the modelDescription's SI unit, and the protocol.*
     columns equal to criteria.compute of fmpy's run at the same 1 ms samples."""
     out = tmp_path / "sweep.csv"
     r = subprocess.run([sys.executable, str(ROOT / "scripts/sweep.py"), "--grid", "stiffness.scale=0.75:0.75:1",
@@ -94,7 +94,7 @@ def test_a_row_holds_each_output_s_signed_peaks_and_the_protocol_criteria_with_u
         print(f"{high}, {low} [{units[high]}]: {got}, fmpy {expected}")
         assert got == pytest.approx(expected, rel=1e-9, abs=1e-12)
     assert (units["head.angleRelT1.extension"], units["stiffness.scale"], units["Nkm.NFA"]) == ("rad", None, None)
-    assert round(1e3 * float(row["OC.xRelT1.retraction"]), 1) == -67.4 and float(row["OC.xRelT1.forward"]) == 0.0
+    assert round(1e3 * float(row["OC.xRelT1.retraction"]), 1) == -64.0 and float(row["OC.xRelT1.forward"]) == 0.0
     processed = criteria.row(criteria.compute(criteria.signals(reference)))
     for name, unit, _ in criteria.COLUMNS:
         assert units[name] == unit
